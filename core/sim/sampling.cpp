@@ -12,9 +12,13 @@ WaterLattice water_lattice(const Scene& scene) {
   l.hexagonal = scene.fluid.lattice == LatticeType::hexagonal;
   l.column = l.hexagonal ? dx * std::sqrt(2.0 / std::sqrt(3.0)) : dx;
   l.row = l.hexagonal ? dx * std::sqrt(std::sqrt(3.0) / 2.0) : dx;
-  if (scene.tank.periodic[0]) {
+  // A whole number of columns across the tank: between side walls every
+  // hexagonal row then holds the same number of particles (below), and in a
+  // periodic direction the lattice wraps.
+  if (scene.tank.periodic[0] || l.hexagonal) {
     const double n = std::max(1.0, std::round(scene.tank.size[0] / l.column));
     l.column = scene.tank.size[0] / n;
+    if (!scene.tank.periodic[0]) l.row = dx * dx / l.column;  // area dx^2 per particle
   }
   if (scene.tank.periodic[1]) {
     double m = std::max(1.0, std::round(scene.tank.size[1] / l.row));

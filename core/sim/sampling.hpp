@@ -21,8 +21,16 @@ struct WaterLattice {
 };
 
 // Hexagonal: column = dx sqrt(2/sqrt3), row = dx sqrt(sqrt3/2) (area dx^2,
-// equal nearest-neighbour distances). In a periodic direction the spacing is
-// stretched to fit a whole number of columns (an even number of rows).
+// equal nearest-neighbour distances), with the column stretched or shrunk to
+// fit a whole number n of columns across the tank (by at most 1/(2n)) and,
+// between side walls, the row set to keep the area dx^2. Every row then holds
+// n particles, a quarter and three quarters of a column from the side walls
+// in turn. Without the fit, rows of n and n - 1 particles alternate: the
+// short rows carry less of the water's sideways pressure, and still water
+// with density diffusion (which lets the lattice flow) sheared by 0.35 dx on
+// average in 20 s (0.04 dx with the fit; docs/reliability.md).
+// In a periodic direction the spacing is stretched to fit a whole number of
+// columns (an even number of rows).
 WaterLattice water_lattice(const Scene& scene);
 
 // Number of boundary layers so a fluid particle at the wall has a full

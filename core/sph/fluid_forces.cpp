@@ -115,7 +115,8 @@ struct Lanes {
 template <class T>
 struct PairConstants {
   T h, support2, min_r2, eta2, mass, alpha_c0_h, four_nu_mass, two_delta_h_c0;
-  T rest_density, rho0_over_b, inv_gamma, gx, gy, rho_base;
+  T rho0_over_c0sq, compress_a1, compress_a2, half_inv_rho0, excess_shift;  // Fourtakas (fourtakas_2019.hpp)
+  T gx, gy, rho_base;
 };
 
 // The neighbour fields the pair loop reads, [n] in sorted order: the
@@ -149,7 +150,8 @@ FLOTSAM_VECTOR_CLONES void pair_run(const PairConstants<T>& c, const Kernel& ker
   // and would stop the if-conversion the vectoriser needs.
   const T h = c.h, support2 = c.support2, min_r2 = c.min_r2, eta2 = c.eta2, mass = c.mass;
   const T alpha_c0_h = c.alpha_c0_h, four_nu_mass = c.four_nu_mass, two_delta_h_c0 = c.two_delta_h_c0;
-  const T rest_density = c.rest_density, rho0_over_b = c.rho0_over_b, inv_gamma = c.inv_gamma;
+  const T rho0_over_c0sq = c.rho0_over_c0sq, compress_a1 = c.compress_a1, compress_a2 = c.compress_a2;
+  const T half_inv_rho0 = c.half_inv_rho0, excess_shift = c.excess_shift;
   const T gx = c.gx, gy = c.gy, rho_base2 = c.rho_base + c.rho_base;
   for (std::uint32_t j = b; j < e; ++j) {
     const T xj = f.x[j] + sx, yj = f.y[j] + sy, vxj = f.vx[j], vyj = f.vy[j];
@@ -175,7 +177,9 @@ FLOTSAM_VECTOR_CLONES void pair_run(const PairConstants<T>& c, const Kernel& ker
       if constexpr (kDiffusion != DiffusionModel::none) {
         T drho = rhoj - L.rho[l];
         if constexpr (kDiffusion == DiffusionModel::fourtakas) {
-          drho -= fourtakas_2019_hydrostatic_difference(rest_density, rho0_over_b, inv_gamma,
+          // u - 1 of the pair's mean density (the loop's densities are rho - rho_base)
+          const T mean_excess = (rhoj + L.rho[l]) * half_inv_rho0 + excess_shift;
+          drho -= fourtakas_2019_hydrostatic_difference(rho0_over_c0sq, compress_a1, compress_a2, mean_excess,
                                                         -(gx * dx + gy * dy));
         }
         const T diffusion = molteni_colagrossi_2009_term(two_delta_h_c0, drho, F, r2, inv_r2_eta2, volj);
@@ -224,9 +228,11 @@ void interact(const FluidParameters& prm, const ParticleArrays& P, const Neighbo
                         T(prm.alpha * prm.sound_speed * h),
                         T(Real(4) * prm.nu * prm.particle_mass),
                         T(Real(2) * prm.delta * h * prm.sound_speed),
-                        T(prm.rest_density),
-                        T(prm.rest_density / prm.eos_stiffness),
-                        T(Real(1) / prm.eos_gamma),
+                        T(prm.rest_density * prm.rest_density / (prm.eos_gamma * prm.eos_stiffness)),
+                        T(Real(2) - prm.eos_gamma),
+                        T((Real(2) - prm.eos_gamma) * (Real(1) - prm.eos_gamma) / Real(2)),
+                        T(Real(0.5) / prm.rest_density),
+                        T(rho_base / prm.rest_density - Real(1)),
                         T(prm.gravity[0]),
                         T(prm.gravity[1]),
                         T(rho_base)};

@@ -1,21 +1,37 @@
 // Density diffusion with a hydrostatic correction (Fourtakas, Dominguez,
 // Vacondio & Rogers 2019, Comput. Fluids 190:346): the Molteni-Colagrossi term
-// acts on the dynamic density only, rho_j - rho_i - rho^H_ji, where
-//   rho^H_ji = rho0 ((1 + rho0 g . r_ji / B)^(1/gamma) - 1)
-// is the hydrostatic density difference of the Tait EOS. x = rho0 g . r_ji / B is
-// ~1e-3 over a kernel support, so the power is expanded to second order
-// (relative error O(x^2), below 1e-6).
+// acts on the dynamic density only, rho_j - rho_i - rho^H_ji, where rho^H_ji is
+// the difference in density between j and i of the fluid at rest.
+//
+// Fourtakas et al. take it from a hydrostatic pressure rho0 g . r_ji,
+//   rho^H_ji = rho0 ((1 + rho0 g . r_ji / B)^(1/gamma) - 1),
+// which is the rest state's difference only at the free surface (rho = rho0):
+// at depth the water at rest has dp = rho g . dr, and with the Tait EOS
+// (dp = c^2 drho, c^2 = c0^2 (rho/rho0)^(gamma-1))
+//   d rho = (rho0 / c0^2) (rho/rho0)^(2 - gamma) g . dr,
+// so their difference is too large by (rho/rho0)^(gamma-2), 5% where the water
+// is 1% compressed. In a column at rest that residual is curved in depth, and
+// the diffusion, a Laplacian, moves density from the bulk to the surface and
+// wall layers at a steady rate: still water rose and gained energy
+// (docs/reliability.md). Here the gradient is taken at the pair's mean density
+// (midpoint rule: exact to O(r^3) for a Tait fluid at rest at any depth),
+//   rho^H_ji = (rho0 / c0^2) u^(2 - gamma) g . r_ji,  u = (rho_i + rho_j) / (2 rho0),
+// with u^(2 - gamma) = 1 + a1 e + a2 e^2 (e = u - 1, a1 = 2 - gamma,
+// a2 = (2 - gamma)(1 - gamma) / 2; relative error 35 e^3 for gamma 7,
+// 1e-6 at e = 0.003).  At e = 0 it agrees with Fourtakas et al. to first
+// order in g . r_ji / c0^2.
 #pragma once
 
 #include "sph/molteni_colagrossi_2009.hpp"
 
 namespace flotsam {
 
-// g_dot_rji = g . (r_j - r_i), m^2/s^2; rho0_over_b = rho0 / B, s^2/m^2.
+// rho0_over_c0sq = rho0 / c0^2 = rho0^2 / (gamma B), kg s^2/m^5; mean_excess = u - 1;
+// g_dot_rji = g . (r_j - r_i), m^2/s^2. Returns kg/m^3.
 template <class T>
-inline T fourtakas_2019_hydrostatic_difference(T rest_density, T rho0_over_b, T inv_gamma, T g_dot_rji) {
-  const T x = rho0_over_b * g_dot_rji;
-  return rest_density * x * inv_gamma * (T(1) + T(0.5) * (inv_gamma - T(1)) * x);
+inline T fourtakas_2019_hydrostatic_difference(T rho0_over_c0sq, T a1, T a2, T mean_excess, T g_dot_rji) {
+  const T compressed = T(1) + mean_excess * (a1 + a2 * mean_excess);  // u^(2 - gamma)
+  return rho0_over_c0sq * compressed * g_dot_rji;
 }
 
 }  // namespace flotsam

@@ -284,8 +284,9 @@ TEST(SceneEditor, ResizesTheTankAndSetsTheStillWaterByTheirHandles) {
   SceneEditor e(small_tank());  // 2.0 x 1.2, water 0.6, dx 0.05
   EXPECT_EQ(e.tank_handle(), (Vec2d{2.0, 1.2}));
   EXPECT_EQ(e.water_handle(), (Vec2d{2.0, 0.6}));
-  // The still water as sampled: whole hexagonal rows of dx sqrt(sqrt3 / 2)
-  const double row = 0.05 * std::sqrt(std::sqrt(3.0) / 2.0);
+  // The still water as sampled: whole hexagonal rows of dx^2 / column, the
+  // column dx sqrt(2 / sqrt3) fitted to the 2 m tank (37 columns)
+  const double row = 0.05 * 0.05 / (2.0 / 37);
   EXPECT_NEAR(e.sampled_water_depth(), std::ceil(0.6 / row - 0.5) * row, 1e-12);
   EXPECT_NEAR(e.sampled_water_depth(), compile(e.scene()).model.still_water_depth, 1e-12);
   // Dragging the corner resizes the tank

@@ -334,9 +334,13 @@ TEST(Session, GaugeAndProbeSeriesFollowTheWater) {
   EXPECT_EQ(h.points[0].gauges[0], 0.0);
   // The column falls at its foot (g1) and the front has not reached g2 by 0.1 s
   EXPECT_LT(h.points[2].gauges[0], -0.01);
-  // The probe 0.1 m up the column: about hydrostatic at the start, rho g (0.4 - 0.1)
+  // The probe 0.1 m up the column: about hydrostatic at the start, rho g (H - 0.1)
+  // with H the column as sampled, the 8 whole rows of the lattice below 0.4 m
+  // (19 columns fitted across the 1 m tank, rows dx^2 / column = 0.0475 m apart)
   for (const SeriesPoint& p : h.points) ASSERT_EQ(p.probes.size(), 1u);
-  EXPECT_NEAR(h.points[0].probes[0], 1000.0 * 9.81 * 0.3, 0.15 * 1000.0 * 9.81 * 0.3);
+  const double column_height = 8 * 0.05 * 0.05 / (1.0 / 19);
+  EXPECT_NEAR(h.points[0].probes[0], 1000.0 * 9.81 * (column_height - 0.1),
+              0.15 * 1000.0 * 9.81 * (column_height - 0.1));
 }
 
 TEST(Session, TwoSessionsRunSideBySide) {

@@ -147,8 +147,10 @@ TEST(CompilePaddles, PistonStrokeFromBieselAndNoWaterBehind) {
   const BodyModel& paddle = c.model.bodies[0];
   ASSERT_TRUE(paddle.paddle.has_value());
   // design.md: S = 0.172 m for h = 1 m; the water sampled at dx 0.05 stands
-  // 21 rows = 0.977 m deep (model.still_water_depth), which needs S = 0.1745 m.
-  EXPECT_NEAR(paddle.paddle->stroke, 0.17447, 1e-4);
+  // 21 rows = 0.980 m deep (model.still_water_depth; 112 columns over 6 m,
+  // rows dx^2 / column = 0.0467 m apart), which needs S = 0.17416 m.
+  EXPECT_NEAR(c.model.still_water_depth, 0.98, 1e-9);
+  EXPECT_NEAR(paddle.paddle->stroke, 0.17416, 1e-4);
   EXPECT_EQ(paddle.motion, MotionType::prescribed);
   const ParticleArrays& p = c.state.particles;
   for (std::size_t i = 0; i < p.size(); ++i) {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "sim/simulation.hpp"
 #include "test_scenes.hpp"
@@ -99,10 +100,22 @@ TEST(Compile, HexagonalLatticeKeepsAreaPerParticle) {
   // The water volume is the particle count times dx^2, within a row of the 1.0 x 0.5 block.
   const double volume = static_cast<double>(c.model.initial_fluid) * 1e-4;
   EXPECT_NEAR(volume, 0.5, 0.01 * 1.0);
-  // Nearest neighbours all at the same distance a = dx sqrt(2/sqrt3).
+  // Nearest neighbours at nearly the same distance a = dx sqrt(2/sqrt3): the
+  // column is fitted to a whole number n across the tank (stretched by at
+  // most 1/(2n)), and the row keeps the area dx^2.
   const WaterLattice l = water_lattice(s);
+  const double a = 0.01 * std::sqrt(2.0 / std::sqrt(3.0));
+  const double n = s.tank.size[0] / l.column;
+  EXPECT_NEAR(n, std::round(n), 1e-9);
+  EXPECT_LE(std::abs(l.column / a - 1.0), 0.5 / n + 1e-12);
   EXPECT_NEAR(l.column * l.row, 1e-4, 1e-16);
-  EXPECT_NEAR(std::hypot(0.5 * l.column, l.row), l.column, 1e-12);
+  EXPECT_NEAR(std::hypot(0.5 * l.column, l.row) / l.column, 1.0, 1.5 / n);
+  // Every row holds the same number of particles (n)
+  std::map<double, int> rows;
+  for (std::size_t i = 0; i < c.state.particles.size(); ++i) {
+    if (c.state.particles.kind[i] == ParticleKind::fluid) ++rows[c.state.particles.y[i]];
+  }
+  for (const auto& [y, count] : rows) EXPECT_EQ(count, static_cast<int>(std::round(n))) << "row at y = " << y;
 }
 
 TEST(Compile, NoWaterIsAnError) {

@@ -1,7 +1,8 @@
 // Still water for a long time (issue 8): no explosion; particles stay within
 // 0.1 spacing of where they started on average; the free surface stays flat
 // within half a spacing; no particle is lost (the mass is exact); the total
-// energy (kinetic + gravitational + elastic) does not grow.
+// energy (kinetic + gravitational + elastic, of the water and of the
+// dynamic-boundary walls: stress::tank_energy) does not grow.
 // CI: at least 2000 steps. Long (label long): 100 s simulated.
 #include <gtest/gtest.h>
 
@@ -47,7 +48,7 @@ void still_water(double dx, double end_time, std::int64_t min_steps, DiffusionMo
     x0[c.state.particles.id[i]] = c.state.particles.x[i];
     y0[c.state.particles.id[i]] = c.state.particles.y[i];
   }
-  const double e0 = stress::fluid_energy(c.model, c.state);
+  const double e0 = stress::tank_energy(c.model, c.state);
   const double spread0 = surface_spread(c);
   double e_max = e0, spread_max = spread0, mean_shift = 0.0, worst_mean_shift = 0.0;
   auto mean_displacement = [&](const Compiled& s) {
@@ -67,12 +68,12 @@ void still_water(double dx, double end_time, std::int64_t min_steps, DiffusionMo
   const stress::RunEnd end = stress::run_until(c, end_time, 100'000'000, [&](const Compiled& s) {
     if (s.state.time < next) return;
     next += every;
-    e_max = std::max(e_max, stress::fluid_energy(s.model, s.state));
+    e_max = std::max(e_max, stress::tank_energy(s.model, s.state));
     spread_max = std::max(spread_max, surface_spread(s));
     mean_shift = mean_displacement(s);
     worst_mean_shift = std::max(worst_mean_shift, mean_shift);
   });
-  const double e_end = stress::fluid_energy(c.model, c.state);
+  const double e_end = stress::tank_energy(c.model, c.state);
   std::printf("still water dx %.3g: %lld steps to t = %.3g s; mean displacement %.4f dx (worst %.4f dx); "
               "surface spread %.3f dx (at t = 0: %.3f dx); energy %.6f J/m at t = 0, max %+.3e, end %+.3e\n",
               dx, static_cast<long long>(end.steps), end.time, mean_shift / dx, worst_mean_shift / dx,

@@ -81,7 +81,7 @@ BodySpec cylinder(const std::string& name, double diameter, double density, Vec2
   return b;
 }
 
-double fluid_energy(const Model& m, const State& s) {
+double tank_energy(const Model& m, const State& s) {
   const ParticleArrays& p = s.particles;
   const double rho0 = m.rest_density, B = m.eos_stiffness, g1 = m.eos_gamma - 1;
   const double pb = m.background_pressure;
@@ -92,6 +92,7 @@ double fluid_energy(const Model& m, const State& s) {
   };
   double e = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] == ParticleKind::wall) e += elastic(p.density[i]);
     if (p.kind[i] != ParticleKind::fluid) continue;
     const double v2 = static_cast<double>(p.vx[i]) * p.vx[i] + static_cast<double>(p.vy[i]) * p.vy[i];
     e += 0.5 * v2 - (m.gravity[0] * p.x[i] + m.gravity[1] * p.y[i]) + elastic(p.density[i]);

@@ -43,10 +43,17 @@ Scene dam_break(double dx, Vec2d size, Vec2d column);
 // A cylinder of `diameter` and `density`, free, centred at `centre`.
 BodySpec cylinder(const std::string& name, double diameter, double density, Vec2d centre);
 
-// Total energy of the fluid, J per metre of width: kinetic + gravitational
-// (above y = 0) + elastic (the Tait fluid's compression work from rest density,
-// e(rho) = integral of p / rho^2 drho, Monaghan 1992 eq. 3.9).
-double fluid_energy(const Model& m, const State& s);
+// Total energy of the water and the tank walls, J per metre of width: the
+// fluid's kinetic + gravitational (above y = 0) + elastic energy (the Tait
+// fluid's compression work from rest density, e(rho) = integral of p / rho^2
+// drho, Monaghan 1992 eq. 3.9), and the elastic energy of the wall particles.
+// Walls are dynamic boundary particles: their densities follow the continuity
+// equation over the same pairs, so the work the walls' pressure does on the
+// fluid, -sum m^2 (p_w / rho_w^2) v_f . grad W_fw, is what their elastic energy
+// loses; without it the fluid alone may gain what the walls give up.
+// (The walls' density is kept at or above rest density, which can only take
+// elastic energy away.) Body particles are not counted.
+double tank_energy(const Model& m, const State& s);
 
 // Bits of a seed (mt19937: the same numbers on every standard library) as a
 // uniform number in [lo, hi).

@@ -110,13 +110,16 @@ TEST(Paddle, StrokeForTheSampledDepth) {
   s.paddles[0].wave_height = 0.2;
   s.paddles[0].period = 2.0;
   const Compiled c = compile(s);
-  // 21 hexagonal rows of dx sqrt(sqrt(3)/2) = 0.046531 m below 1 m: 0.977 m of water.
-  const double depth = 21 * 0.05 * std::sqrt(std::sqrt(3.0) / 2);
+  // 74 hexagonal columns across the 4 m tank (dx sqrt(2/sqrt3) = 0.05373 m
+  // fitted to 0.05405 m), rows dx^2 / column = 0.04625 m apart: 22 rows below
+  // 1 m (the 22nd row's centre at 0.9944 m), 1.0175 m of water.
+  const double row = 0.05 * 0.05 / (4.0 / 74);
+  const double depth = 22 * row;
   EXPECT_NEAR(c.model.still_water_depth, depth, 1e-12);
   const double k = wavenumber(std::numbers::pi, depth, 9.81);
   EXPECT_NEAR(c.model.bodies.back().paddle->stroke, 0.2 / piston_height_over_stroke(k * depth), 1e-12);
-  // 0.1745 m: 1.4% more than the 0.1720 m for the nominal 1 m (design.md), which would make waves 1.4% low.
-  EXPECT_NEAR(c.model.bodies.back().paddle->stroke, 0.174470, 1e-6);
+  // 0.1702 m: 1% less than the 0.1720 m for the nominal 1 m (design.md), which would make waves 1% high.
+  EXPECT_NEAR(c.model.bodies.back().paddle->stroke, 0.170212, 1e-6);
 }
 
 TEST(Paddle, ASolidWallOfParticles) {
