@@ -35,8 +35,8 @@ double surface_spread(const Compiled& c) {
 }
 
 // Still water 0.2 m deep in a 0.4 m tank at `dx` to `end_time`; at least
-// `min_steps` steps. The displacement check only when `at_rest` (below).
-void still_water(double dx, double end_time, std::int64_t min_steps, DiffusionModel diffusion, bool at_rest) {
+// `min_steps` steps.
+void still_water(double dx, double end_time, std::int64_t min_steps, DiffusionModel diffusion) {
   Scene scene = stress::still_water(dx, 0.4, 0.3, 0.2);
   scene.fluid.density_diffusion.model = diffusion;
   Compiled c = compile(scene);
@@ -83,9 +83,7 @@ void still_water(double dx, double end_time, std::int64_t min_steps, DiffusionMo
   EXPECT_GE(end.steps, min_steps);
   stress::expect_contained(c, 0.0, "still water");
   // At rest on average, surface flat, nothing lost
-  if (at_rest) {
-    EXPECT_LT(worst_mean_shift, 0.1 * dx);
-  }
+  EXPECT_LT(worst_mean_shift, 0.1 * dx);
   EXPECT_LT(spread_max, 0.5 * dx);
   EXPECT_EQ(c.state.removed, 0u);
   EXPECT_EQ(count_particles(c.state).fluid, fluid0);
@@ -96,25 +94,23 @@ void still_water(double dx, double end_time, std::int64_t min_steps, DiffusionMo
   EXPECT_LE(e_end, e0);
 }
 
-// With the default density diffusion (Fourtakas et al. 2019) the lattice
-// rearranges as it settles, 0.12 dx on average by 2000 steps at dx 0.01 (0.25
-// dx at dx 0.02, where it stops), and then the water rises slowly (1e-3 dx/s)
-// and its energy grows (2e-4 of the potential energy per second): the long
-// test below fails for this and is open (docs/reliability.md). Without
-// diffusion the water stays at rest. The CI tests check what holds for each.
+// Both the default density diffusion (Fourtakas et al. 2019, with the local
+// hydrostatic gradient) and none keep the water at rest: 0.034 and 0.023 dx
+// at dx 0.01 after 2000 steps, 0.080 and 0.051 dx at worst over 100 s at dx
+// 0.02 (docs/reliability.md, "Still water at rest").
 #ifndef FLOTSAM_STRESS_LONG
 TEST(StillWater, TwoThousandStepsWithoutDiffusionStayAtRest) {
-  still_water(0.01, 0.3, 2000, DiffusionModel::none, true);
+  still_water(0.01, 0.3, 2000, DiffusionModel::none);
 }
-TEST(StillWater, TwoThousandStepsDefaultMethodFlatNothingLostNoEnergyGain) {
-  still_water(0.01, 0.3, 2000, DiffusionModel::fourtakas, false);
+TEST(StillWater, TwoThousandStepsDefaultMethodStayAtRest) {
+  still_water(0.01, 0.3, 2000, DiffusionModel::fourtakas);
 }
 #else
 TEST(StillWaterLong, HundredSecondsDefaultMethodStayAtRest) {
-  still_water(0.02, 100.0, 300'000, DiffusionModel::fourtakas, true);
+  still_water(0.02, 100.0, 300'000, DiffusionModel::fourtakas);
 }
 TEST(StillWaterLong, HundredSecondsWithoutDiffusionStayAtRest) {
-  still_water(0.02, 100.0, 300'000, DiffusionModel::none, true);
+  still_water(0.02, 100.0, 300'000, DiffusionModel::none);
 }
 #endif
 
