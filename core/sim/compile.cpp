@@ -112,6 +112,7 @@ Compiled compile(const Scene& scene) {
     m.fluid_min[d] = m.periodic[d] ? -inf : -0.5 * m.spacing;
     m.fluid_max[d] = m.periodic[d] || d == 1 ? inf : scene.tank.size[d] + 0.5 * m.spacing;
   }
+  m.wall_top = scene.tank.size[1];
 
   m.fluid = FluidParameters{m.kernel, m.viscosity, m.diffusion,
                             static_cast<Real>(m.smoothing_length), static_cast<Real>(m.spacing),

@@ -21,7 +21,9 @@ Breach breach_of(const Model& m, const ParticleArrays& p, std::size_t i, double 
   if (p.kind[i] != ParticleKind::fluid) return Breach::none;
   if (rho < m.density_min || rho > m.density_max) return Breach::density;
   if (vx * vx + vy * vy > speed2_max) return Breach::speed;
-  if (x < m.fluid_min[0] || x > m.fluid_max[0] || y < m.fluid_min[1] || y > m.fluid_max[1]) return Breach::wall;
+  const bool beside_walls = y <= m.wall_top;  // above them, beyond x = 0 or width is over a wall
+  if (y < m.fluid_min[1] || y > m.fluid_max[1] || (beside_walls && (x < m.fluid_min[0] || x > m.fluid_max[0])))
+    return Breach::wall;
   return Breach::none;
 }
 

@@ -74,6 +74,9 @@ struct Model {
   // +-infinity where there is no wall (open top, periodic directions).
   std::array<double, 2> fluid_min{0.0, 0.0};  // m
   std::array<double, 2> fluid_max{0.0, 0.0};  // m
+  // The side walls end at the tank top: fluid beside them above it went over
+  // a wall, not through it (and leaves the domain further out).
+  double wall_top = 0.0;                      // m
 
   // Rigid bodies (none: the body_motion stage is not in the pipeline).
   std::vector<BodyModel> bodies;     // ordered by first particle id

@@ -17,8 +17,8 @@
 // (midpoint rule: exact to O(r^3) for a Tait fluid at rest at any depth),
 //   rho^H_ji = (rho0 / c0^2) u^(2 - gamma) g . r_ji,  u = (rho_i + rho_j) / (2 rho0),
 // with u^(2 - gamma) = 1 + a1 e + a2 e^2 (e = u - 1, a1 = 2 - gamma,
-// a2 = (2 - gamma)(1 - gamma) / 2; relative error 35 e^3 for gamma 7,
-// 1e-6 at e = 0.003).  At e = 0 it agrees with Fourtakas et al. to first
+// a2 = (2 - gamma)(1 - gamma) / 2; relative error 35 e^3 for gamma 7:
+// 1e-6 at e = 0.003, 0.1% at e = 0.03).  At e = 0 it agrees with Fourtakas et al. to first
 // order in g . r_ji / c0^2.
 #pragma once
 
@@ -28,9 +28,17 @@ namespace flotsam {
 
 // rho0_over_c0sq = rho0 / c0^2 = rho0^2 / (gamma B), kg s^2/m^5; mean_excess = u - 1;
 // g_dot_rji = g . (r_j - r_i), m^2/s^2. Returns kg/m^3.
+// Water at rest is compressed by 0 <= e <= g depth / c0^2, about 1% with the
+// usual c0 = 10 sqrt(g H). A pair outside [0, 0.03] is not water at rest (a
+// splash below rest density, an impact above it): its dynamic density
+// difference dwarfs the correction, and a factor far from 1 there (5.9 at
+// e = -0.3, 0.27 at +0.3) only disturbs the diffusion of the flow (a dam
+// break at dx 0.005 threw a particle into the wall with e clamped to
+// +-0.05). So e is clamped to [0, 0.03] (factor 1 to 0.86).
 template <class T>
 inline T fourtakas_2019_hydrostatic_difference(T rho0_over_c0sq, T a1, T a2, T mean_excess, T g_dot_rji) {
-  const T compressed = T(1) + mean_excess * (a1 + a2 * mean_excess);  // u^(2 - gamma)
+  const T e = mean_excess < T(0) ? T(0) : (mean_excess > T(0.03) ? T(0.03) : mean_excess);
+  const T compressed = T(1) + e * (a1 + a2 * e);  // u^(2 - gamma)
   return rho0_over_c0sq * compressed * g_dot_rji;
 }
 

@@ -94,8 +94,11 @@ TEST(Divergence, FluidThroughEachWallIsNamed) {
     EXPECT_TRUE(b.result.recordable);
     EXPECT_NE(b.result.reason.find(std::string("went through ") + w.wall), std::string::npos) << b.result.reason;
   }
-  // In front of the first wall layer (dx/2 behind the face) is still inside; the open top has no wall
-  for (const Case& w : {Case{-0.4 * dx, 0.2, ""}, Case{0.5, -0.4 * dx, ""}, Case{0.5, 5.0, ""}}) {
+  // In front of the first wall layer (dx/2 behind the face) is still inside; the open top has no wall;
+  // above the tank top, beyond a side wall, is over the wall, not through it
+  const double top = small_tank().tank.size[1];
+  for (const Case& w : {Case{-0.4 * dx, 0.2, ""}, Case{0.5, -0.4 * dx, ""}, Case{0.5, 5.0, ""},
+                        Case{-0.6 * dx, top + 0.1 * dx, ""}, Case{1.0 + 2.0 * dx, top + 0.5, ""}}) {
     Compiled c = compile(small_tank());
     EXPECT_TRUE(breach_first_fluid(c, [&](ParticleArrays& p, std::size_t i) {
                   p.x[i] = static_cast<Real>(w.x);

@@ -45,7 +45,8 @@ void expect_contained(const Compiled& c, double tol, const std::string& what) {
     bool ok = std::isfinite(x) && std::isfinite(y) && std::isfinite(p.vx[i]) && std::isfinite(p.vy[i]) &&
               std::isfinite(p.density[i]);
     if (p.kind[i] == ParticleKind::fluid) {
-      ok = ok && x >= m.fluid_min[0] && x <= m.fluid_max[0] && y >= m.fluid_min[1];
+      // beyond a side wall only above its top (over the wall, not through it)
+      ok = ok && (y > m.wall_top || (x >= m.fluid_min[0] && x <= m.fluid_max[0])) && y >= m.fluid_min[1];
     } else if (p.kind[i] == ParticleKind::body) {
       ok = ok && x >= m.fluid_min[0] - tol && x <= m.fluid_max[0] + tol && y >= m.fluid_min[1] - tol;
     }
