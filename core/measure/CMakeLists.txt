@@ -1,6 +1,9 @@
 # flotsam_measure: probes, wave gauges, body logs, energy and mass budgets.
 add_library(flotsam_measure STATIC
   energy.cpp
+  energy_decay.cpp
+  floating_equilibrium.cpp
+  hydrostatic_error.cpp
   surge_front.cpp
   interpolation.cpp
   wave_gauge.cpp

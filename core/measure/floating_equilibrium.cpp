@@ -1,0 +1,49 @@
+#include "measure/floating_equilibrium.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "sph/particles.hpp"
+
+namespace flotsam {
+
+double cylinder_centre_above_level(double radius, double submerged_area) {
+  double lo = 0.0, hi = 2 * radius;
+  for (int k = 0; k < 200; ++k) {
+    const double d = 0.5 * (lo + hi), a = radius - d;
+    const double area = radius * radius * std::acos(a / radius) - a * std::sqrt(2 * radius * d - d * d);
+    (area < submerged_area ? lo : hi) = d;
+  }
+  return radius - 0.5 * (lo + hi);
+}
+
+double box_centre_above_level(double breadth, double height, double submerged_area) {
+  return 0.5 * height - submerged_area / breadth;
+}
+
+std::vector<double> floating_sample_times(double end_time) {
+  std::vector<double> times;
+  for (double t = 0.02; t <= end_time + 1e-9; t += 0.02) times.push_back(t);
+  return times;
+}
+
+void FloatingEquilibrium::add(double t, const Snapshot& s) {
+  if (t < o_.window_start - 1e-9) return;
+  sum_ += s.bodies.at(o_.body).y;
+  ++n_;
+  double count = 0, volume = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.kind[i] != static_cast<std::uint8_t>(ParticleKind::fluid)) continue;
+    count += 1;
+    volume += o_.particle_mass / static_cast<double>(s.density[i]);
+  }
+  const double body = o_.body_mass / o_.rest_density;
+  level_ = (count * o_.particle_mass / o_.rest_density + body) / o_.tank_width;
+  compressed_level_ = (volume + body) / o_.tank_width;
+}
+
+double FloatingEquilibrium::mean_y() const {
+  return n_ > 0 ? sum_ / static_cast<double>(n_) : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace flotsam

@@ -1,0 +1,62 @@
+#include "measure/hydrostatic_error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "sph/particles.hpp"
+
+namespace flotsam {
+
+double tait_hydrostatic_pressure(const TaitColumn& f, double depth) {
+  const double e = (f.gamma - 1) / f.gamma;
+  return f.stiffness * (std::pow(1 + e * f.rest_density * f.gravity * depth / f.stiffness, 1 / e) - 1);
+}
+
+std::vector<double> hydrostatic_sample_times(double end_time) {
+  const double settle = end_time - 0.5;
+  std::vector<double> times;
+  for (int k = 0; k <= 50; ++k) {
+    const double t = settle + 0.01 * k;
+    if (t > 0) times.push_back(t);
+  }
+  return times;
+}
+
+HydrostaticProfile::HydrostaticProfile(const HydrostaticOptions& options) : o_(options) {
+  for (double y = o_.spacing; y <= o_.rest_level - 3.0 * o_.spacing + 1e-9; y += o_.spacing) points_.push_back({o_.x, y});
+  pressure_sum_.assign(points_.size(), 0.0);
+}
+
+void HydrostaticProfile::add(const Snapshot& s) {
+  double volume = 0.0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.kind[i] == static_cast<std::uint8_t>(ParticleKind::fluid))
+      volume += o_.interpolation.particle_mass / static_cast<double>(s.density[i]);
+  level_sum_ += volume / o_.tank_width;
+  const std::vector<double> p = interpolate_pressure(s, points_, o_.interpolation);
+  for (std::size_t k = 0; k < p.size(); ++k) pressure_sum_[k] += p[k];
+  ++samples_;
+}
+
+HydrostaticResult HydrostaticProfile::result() const {
+  if (samples_ == 0) throw std::logic_error("HydrostaticProfile::result: no samples");
+  const double n = static_cast<double>(samples_);
+  HydrostaticResult r;
+  r.level = level_sum_ / n;
+  for (std::size_t k = 0; k < points_.size(); ++k) {
+    HydrostaticRow row;
+    row.y = points_[k][1];
+    row.pressure = pressure_sum_[k] / n;
+    row.exact = tait_hydrostatic_pressure(o_.fluid, r.level - row.y);
+    row.relative_error = std::abs(row.pressure - row.exact) / row.exact;
+    // NaN (no fluid around a point) is the worst error there is, not none.
+    r.worst = std::isnan(row.relative_error) ? std::numeric_limits<double>::quiet_NaN()
+                                             : std::max(r.worst, row.relative_error);
+    r.rows.push_back(row);
+  }
+  return r;
+}
+
+}  // namespace flotsam
