@@ -25,7 +25,8 @@ add_library(flotsam_cli STATIC
   probes_csv.cpp
   run_restart.cpp
   video.cpp
-  bench_command.cpp)
+  bench_command.cpp
+  bench_reference.cpp)
 target_include_directories(flotsam_cli PUBLIC
   ${PROJECT_SOURCE_DIR}/core ${PROJECT_SOURCE_DIR}/studio)
 target_compile_definitions(flotsam_cli PUBLIC FLOTSAM_VERSION="${PROJECT_VERSION}")

@@ -14,14 +14,15 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "bench_reference.hpp"
 #include "exit_codes.hpp"
-#include "measure/surge_front.hpp"
 #include "scene/case_file.hpp"
 #include "sim/memory_use.hpp"
 #include "sim/simulation.hpp"
@@ -50,9 +51,10 @@ struct Result {
   double start_rss_mb = 0;      // peak RSS before the case was loaded (executable, libraries)
   double allocated_mb = 0;      // the simulation's own arrays (sim/memory_use), MiB
   double bytes_per_particle = 0;  // allocated / (fluid + boundary)
-  // Dam-break front: relative errors against Martin & Moyce and Koshizuka & Oka
-  double mm_max = kNaN, mm_mean = kNaN, ko_max = kNaN, ko_mean = kNaN;
-  double error = kNaN;  // mean relative error over both data sets
+  // The error against the case's reference (bench_reference.hpp): measure,
+  // error (>= 0, a fraction), the dam break's Martin & Moyce and Koshizuka &
+  // Oka figures, the measure's own figures, or a note why there is none.
+  ReferenceError ref;
 };
 
 std::vector<Configuration> configurations(const std::vector<std::string>& variants) {
@@ -81,15 +83,6 @@ std::vector<Configuration> configurations(const std::vector<std::string>& varian
   return out;
 }
 
-// The dam break of the reference data: one water column against the back
-// wall (x = 0) on the floor (y = 0), twice as high as it is wide, no bodies.
-bool is_dam_break(const Scene& s) {
-  if (s.water.size() != 1 || !s.bodies.empty() || s.tank.water_depth > 0) return false;
-  const WaterBlock& w = s.water[0];
-  const double L = w.max[0] - w.min[0], H = w.max[1] - w.min[1];
-  return w.min[0] == 0.0 && w.min[1] == 0.0 && L > 0 && std::abs(H / L - 2.0) < 0.01;
-}
-
 double peak_rss_mb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -116,30 +109,14 @@ Result run_one(const BenchOptions& o, const Configuration& cfg, double spacing, 
   r.fluid = n0.fluid;
   r.boundary = n0.wall + n0.body;
 
-  // Sample times: the reference data's times (dam break), then the end.
-  std::vector<std::pair<double, double>> mm, ko;
-  double L = 1, t_of_T = 1;
-  std::vector<double> times;
-  const bool dam = is_dam_break(scene);
-  if (dam) {
-    L = scene.water[0].max[0] - scene.water[0].min[0];
-    const double g = std::hypot(scene.fluid.gravity[0], scene.fluid.gravity[1]);
-    t_of_T = 1.0 / std::sqrt(2.0 * g / L);
-    mm = read_reference_curve(refdata + "/martin_moyce_1952_n2_a1.125in.txt");
-    ko = read_reference_curve(refdata + "/koshizuka_oka_1996_front.txt");
-    for (const auto* ref : {&mm, &ko}) {
-      for (const auto& [T, Z] : *ref) {
-        if (T > 0 && T * t_of_T <= c.model.end_time) times.push_back(T * t_of_T);
-      }
-    }
-  }
-  times.push_back(c.model.end_time);
-  std::sort(times.begin(), times.end());
-  times.erase(std::unique(times.begin(), times.end()), times.end());
+  // Sample times: the reference measure's, then the end.
+  const std::unique_ptr<ReferenceMeasure> measure = reference_measure(scene, c.model, refdata);
+  std::vector<std::pair<double, bool>> times;  // (t, sampled by the measure)
+  for (double t : measure->sample_times()) times.emplace_back(t, true);
+  if (times.empty() || std::abs(times.back().first - c.model.end_time) > 1e-12) times.emplace_back(c.model.end_time, false);
 
-  std::vector<std::pair<double, double>> front;  // (t, Z = front / L)
   double particle_steps = 0, wall = 0;
-  for (double t : times) {
+  for (const auto& [t, sampled] : times) {
     const auto start = std::chrono::steady_clock::now();
     while (c.state.time < t) {
       particle_steps += static_cast<double>(c.state.particles.size());
@@ -148,7 +125,7 @@ Result run_one(const BenchOptions& o, const Configuration& cfg, double spacing, 
     }
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (r.status != "ok") break;
-    if (dam) front.emplace_back(t, surge_front(make_snapshot(c.model, c.state), c.model.spacing) / L);
+    if (sampled) measure->add(t, make_snapshot(c.model, c.state));
   }
   r.steps = c.state.step;
   r.sim_time = c.state.time;
@@ -159,32 +136,11 @@ Result run_one(const BenchOptions& o, const Configuration& cfg, double spacing, 
   r.allocated_mb = static_cast<double>(allocated) / (1024.0 * 1024.0);
   r.bytes_per_particle = static_cast<double>(allocated) / static_cast<double>(std::max<std::size_t>(r.fluid + r.boundary, 1));
 
-  if (dam && r.status == "ok") {
-    auto error = [&](const std::vector<std::pair<double, double>>& ref, double& max, double& mean, double& sum,
-                     int& count) {
-      max = 0;
-      double total = 0;
-      int k = 0;
-      for (const auto& [T, Z] : ref) {
-        if (T <= 0 || T * t_of_T > c.model.end_time) continue;
-        const auto it = std::find_if(front.begin(), front.end(),
-                                     [&](const auto& f) { return std::abs(f.first - T * t_of_T) < 1e-12; });
-        if (it == front.end()) continue;
-        const double e = std::abs(it->second - Z) / Z;
-        max = std::max(max, e);
-        total += e;
-        ++k;
-      }
-      mean = k > 0 ? total / k : kNaN;
-      if (k == 0) max = kNaN;
-      sum += total;
-      count += k;
-    };
-    double sum = 0;
-    int count = 0;
-    error(mm, r.mm_max, r.mm_mean, sum, count);
-    error(ko, r.ko_max, r.ko_mean, sum, count);
-    r.error = count > 0 ? sum / count : kNaN;
+  if (r.status == "ok") {
+    r.ref = measure->result();
+  } else {
+    r.ref.measure = measure->name();
+    r.ref.note = "the run diverged";
   }
   return r;
 }
@@ -203,9 +159,13 @@ nlohmann::json to_json(const Result& r) {
           {"start_rss_mb", r.start_rss_mb},
           {"allocated_mb", r.allocated_mb},
           {"bytes_per_particle", r.bytes_per_particle},
-          {"front_error", num(r.error)},
-          {"martin_moyce", {{"max", num(r.mm_max)}, {"mean", num(r.mm_mean)}}},
-          {"koshizuka_oka", {{"max", num(r.ko_max)}, {"mean", num(r.ko_mean)}}}};
+          {"front_error", num(r.ref.measure == "dam_break_front" ? r.ref.error : kNaN)},
+          {"martin_moyce", {{"max", num(r.ref.mm_max)}, {"mean", num(r.ref.mm_mean)}}},
+          {"koshizuka_oka", {{"max", num(r.ref.ko_max)}, {"mean", num(r.ref.ko_mean)}}},
+          {"error", num(r.ref.error)},
+          {"error_measure", r.ref.measure},
+          {"error_note", r.ref.note},
+          {"reference", r.ref.details}};
 }
 
 Result from_json(const nlohmann::json& j) {
@@ -224,11 +184,14 @@ Result from_json(const nlohmann::json& j) {
   r.start_rss_mb = j.at("start_rss_mb");
   r.allocated_mb = j.at("allocated_mb");
   r.bytes_per_particle = j.at("bytes_per_particle");
-  r.error = num(j.at("front_error"));
-  r.mm_max = num(j.at("martin_moyce").at("max"));
-  r.mm_mean = num(j.at("martin_moyce").at("mean"));
-  r.ko_max = num(j.at("koshizuka_oka").at("max"));
-  r.ko_mean = num(j.at("koshizuka_oka").at("mean"));
+  r.ref.mm_max = num(j.at("martin_moyce").at("max"));
+  r.ref.mm_mean = num(j.at("martin_moyce").at("mean"));
+  r.ref.ko_max = num(j.at("koshizuka_oka").at("max"));
+  r.ref.ko_mean = num(j.at("koshizuka_oka").at("mean"));
+  r.ref.error = num(j.at("error"));
+  r.ref.measure = j.at("error_measure");
+  r.ref.note = j.at("error_note");
+  r.ref.details = j.at("reference");
   return r;
 }
 
@@ -246,7 +209,7 @@ Result run_in_child(const BenchOptions& o, const Configuration& cfg, double spac
     try {
       text = to_json(run_one(o, cfg, spacing, refdata)).dump();
     } catch (const std::exception& e) {
-      text = nlohmann::json{{"error", e.what()}}.dump();
+      text = nlohmann::json{{"failure", e.what()}}.dump();
       code = 1;
     }
     std::size_t done = 0;
@@ -267,7 +230,7 @@ Result run_in_child(const BenchOptions& o, const Configuration& cfg, double spac
   waitpid(pid, &wstatus, 0);
   if (text.empty()) throw std::runtime_error("the benchmark run died (signal or out of memory)");
   const nlohmann::json j = nlohmann::json::parse(text);
-  if (j.contains("error")) throw std::runtime_error(j.at("error").get<std::string>());
+  if (j.contains("failure")) throw std::runtime_error(j.at("failure").get<std::string>());
   return from_json(j);
 }
 
@@ -281,27 +244,28 @@ std::string fmt(double v, const char* f) {
 void write_csv(const fs::path& path, const std::vector<Result>& rs) {
   std::ofstream out(path);
   out << "config,spacing,status,fluid,boundary,steps,sim_time,wall_s,particle_steps_per_s,peak_rss_mb,"
-         "start_rss_mb,allocated_mb,bytes_per_particle,front_error,mm_max,mm_mean,ko_max,ko_mean\n";
+         "start_rss_mb,allocated_mb,bytes_per_particle,front_error,mm_max,mm_mean,ko_max,ko_mean,error,error_measure\n";
   for (const Result& r : rs) {
     out << r.config << ',' << fmt(r.spacing, "%.6g") << ',' << r.status << ',' << r.fluid << ',' << r.boundary
         << ',' << r.steps << ',' << fmt(r.sim_time, "%.6g") << ',' << fmt(r.wall_s, "%.4f") << ','
         << fmt(r.particle_steps_per_s, "%.0f") << ',' << fmt(r.peak_rss_mb, "%.1f") << ','
         << fmt(r.start_rss_mb, "%.1f") << ',' << fmt(r.allocated_mb, "%.2f") << ','
         << fmt(r.bytes_per_particle, "%.0f") << ','
-        << fmt(r.error, "%.5f") << ',' << fmt(r.mm_max, "%.5f") << ',' << fmt(r.mm_mean, "%.5f") << ','
-        << fmt(r.ko_max, "%.5f") << ',' << fmt(r.ko_mean, "%.5f") << '\n';
+        << fmt(r.ref.measure == "dam_break_front" ? r.ref.error : kNaN, "%.5f") << ','
+        << fmt(r.ref.mm_max, "%.5f") << ',' << fmt(r.ref.mm_mean, "%.5f") << ',' << fmt(r.ref.ko_max, "%.5f") << ','
+        << fmt(r.ref.ko_mean, "%.5f") << ',' << fmt(r.ref.error, "%.6g") << ',' << r.ref.measure << '\n';
   }
 }
 
 // Error against run time, log-log, one line per configuration; SVG, and PNG
 // through ImageMagick's convert when it is there. Returns whether a PNG was written.
-bool write_plot(const fs::path& dir, const std::string& title, const std::vector<Result>& rs,
-                const std::vector<Configuration>& cfgs, std::ostream& log) {
+bool write_plot(const fs::path& dir, const std::string& title, const std::string& y_label,
+                const std::vector<Result>& rs, const std::vector<Configuration>& cfgs, std::ostream& log) {
   double x0 = 1e300, x1 = 0, y0 = 1e300, y1 = 0;
   for (const Result& r : rs) {
-    if (!std::isfinite(r.error) || r.error <= 0 || r.wall_s <= 0) continue;
+    if (!std::isfinite(r.ref.error) || r.ref.error <= 0 || r.wall_s <= 0) continue;
     x0 = std::min(x0, r.wall_s); x1 = std::max(x1, r.wall_s);
-    y0 = std::min(y0, 100 * r.error); y1 = std::max(y1, 100 * r.error);
+    y0 = std::min(y0, 100 * r.ref.error); y1 = std::max(y1, 100 * r.ref.error);
   }
   if (x1 <= 0) return false;  // no errors to plot
   const double lx0 = std::floor(std::log10(x0)), lx1 = std::max(lx0 + 1, std::ceil(std::log10(x1)));
@@ -337,13 +301,13 @@ bool write_plot(const fs::path& dir, const std::string& title, const std::vector
   s << "<text x='" << (left + W - right) / 2 << "' y='" << H - 25
     << "' text-anchor='middle'>wall time of the run (s)</text>\n";
   s << "<text transform='translate(25," << (top + H - bottom) / 2
-    << ") rotate(-90)' text-anchor='middle'>mean surge-front error (%)</text>\n";
+    << ") rotate(-90)' text-anchor='middle'>" << y_label << "</text>\n";
   for (std::size_t k = 0; k < cfgs.size(); ++k) {
     const char* colour = colours[k % 6];
     std::string points;
     for (const Result& r : rs) {
-      if (r.config != cfgs[k].label || !std::isfinite(r.error) || r.error <= 0 || r.wall_s <= 0) continue;
-      const double x = px(r.wall_s), y = py(100 * r.error);
+      if (r.config != cfgs[k].label || !std::isfinite(r.ref.error) || r.ref.error <= 0 || r.wall_s <= 0) continue;
+      const double x = px(r.wall_s), y = py(100 * r.ref.error);
       points += fmt(x, "%.1f") + "," + fmt(y, "%.1f") + " ";
       s << "<circle cx='" << x << "' cy='" << y << "' r='4' fill='" << colour << "'/>\n";
       s << "<text x='" << x + 6 << "' y='" << y - 6 << "' font-size='11'>dx " << fmt(r.spacing, "%g") << "</text>\n";
@@ -369,19 +333,50 @@ bool write_plot(const fs::path& dir, const std::string& title, const std::vector
   return true;
 }
 
+// The measure's own figures for one run, in a line under the table.
+std::string detail_line(const Result& r) {
+  const nlohmann::json& d = r.ref.details;
+  const std::string head = (r.config == "case" ? "" : r.config + ", ") + "dx " + fmt(r.spacing, "%g") + ": ";
+  if (!r.ref.note.empty()) return head + "no error (" + r.ref.measure + "): " + r.ref.note;
+  char buf[320];
+  if (r.ref.measure == "hydrostatic_pressure") {
+    std::snprintf(buf, sizeof buf, "level %.5f m (%.5f m at rest density), worst pressure error %.2f%% at y = %.3f m",
+                  d.at("level").get<double>(), d.at("rest_level").get<double>(), 100 * r.ref.error,
+                  d.at("worst_y").is_number() ? d.at("worst_y").get<double>() : kNaN);
+  } else if (r.ref.measure == "floating_equilibrium") {
+    const double e = d.at("error_m").get<double>(), size = d.at("size").get<double>();
+    std::snprintf(buf, sizeof buf,
+                  "centre %.4f m, Archimedes %.4f m (level %.4f m, compressed %.4f m): error %+.1f mm = %+.2f%% of D",
+                  d.at("centre_y").get<double>(), d.at("archimedes_y").get<double>(), d.at("level").get<double>(),
+                  d.at("compressed_level").get<double>(), 1e3 * e, 100 * e / size);
+  } else if (r.ref.measure == "taylor_green_decay") {
+    std::snprintf(buf, sizeof buf, "decay rate %.4f 1/s, exact %.4f 1/s: %.1f%% (%d samples)", d.at("rate").get<double>(),
+                  d.at("exact_rate").get<double>(), 100 * r.ref.error, d.at("samples").get<int>());
+  } else {
+    return "";
+  }
+  return head + buf;
+}
+
 void print_table(std::ostream& out, const std::vector<Result>& rs) {
-  char line[320];
-  std::snprintf(line, sizeof line, "%-24s %8s %8s %8s %7s %9s %10s %8s %8s %6s %8s %8s %8s\n", "config", "spacing",
-                "fluid", "boundary", "steps", "wall_s", "Mpart-st/s", "peak_MB", "alloc_MB", "B/part", "err_mean",
-                "MM_max", "KO_max");
+  char line[360];
+  std::snprintf(line, sizeof line, "%-24s %8s %8s %8s %7s %9s %10s %8s %8s %6s %8s %8s %8s  %s\n", "config", "spacing",
+                "fluid", "boundary", "steps", "wall_s", "Mpart-st/s", "peak_MB", "alloc_MB", "B/part", "error",
+                "MM_max", "KO_max", "measure");
   out << line;
   for (const Result& r : rs) {
-    auto pct = [](double v) { return std::isfinite(v) ? fmt(100 * v, "%.1f%%") : std::string("-"); };
-    std::snprintf(line, sizeof line, "%-24s %8.4g %8zu %8zu %7lld %9.2f %10.3f %8.1f %8.2f %6.0f %8s %8s %8s%s\n",
+    auto pct = [](double v) { return std::isfinite(v) ? fmt(100 * v, "%.2f%%") : std::string("-"); };
+    const std::string measure = r.ref.measure + (std::isfinite(r.ref.error) ? "" : " (no error)");
+    std::snprintf(line, sizeof line, "%-24s %8.4g %8zu %8zu %7lld %9.2f %10.3f %8.1f %8.2f %6.0f %8s %8s %8s  %s%s\n",
                   r.config.c_str(), r.spacing, r.fluid, r.boundary, r.steps, r.wall_s,
-                  r.particle_steps_per_s / 1e6, r.peak_rss_mb, r.allocated_mb, r.bytes_per_particle, pct(r.error).c_str(), pct(r.mm_max).c_str(),
-                  pct(r.ko_max).c_str(), r.status == "ok" ? "" : ("  " + r.status).c_str());
+                  r.particle_steps_per_s / 1e6, r.peak_rss_mb, r.allocated_mb, r.bytes_per_particle,
+                  pct(r.ref.error).c_str(), pct(r.ref.mm_max).c_str(), pct(r.ref.ko_max).c_str(), measure.c_str(),
+                  r.status == "ok" ? "" : ("  " + r.status).c_str());
     out << line;
+  }
+  for (const Result& r : rs) {
+    const std::string d = detail_line(r);
+    if (!d.empty()) out << d << '\n';
   }
 }
 
@@ -415,9 +410,11 @@ CLI::App* add_bench_subcommand(CLI::App& app, BenchOptions& o) {
 int bench_command(const BenchOptions& o, std::ostream& out, std::ostream& log) {
   std::vector<Configuration> cfgs;
   std::string stages;  // the step's stages for this case (the same at every spacing)
+  std::string measure;  // the case's reference measure (bench_reference.hpp)
   try {
     cfgs = configurations(o.variants);
     const Scene scene = load_case_file(o.case_path, o.overrides);  // bad input fails here, before any run
+    measure = reference_kind_name(scene);
     for (Stage st : compile(scene).model.stages) stages += std::string(stages.empty() ? "" : " ") + stage_name(st);
   } catch (const std::exception& e) {
     log << "flotsam bench: " << e.what() << '\n';
@@ -449,14 +446,14 @@ int bench_command(const BenchOptions& o, std::ostream& out, std::ostream& log) {
   j["case"] = o.case_path;
   j["threads"] = o.threads > 0 ? o.threads : omp_get_max_threads();
   j["flotsam_version"] = FLOTSAM_VERSION;
-  j["error_measure"] = "front_error: mean |Z - Z_ref| / Z_ref over the Martin & Moyce (1952) and Koshizuka & Oka "
-                       "(1996) points up to the end time; particle_steps_per_s counts fluid and boundary particles";
+  j["error_measure"] = describe_measure(measure);
+  j["measure"] = measure;
   j["stages"] = stages;
   j["runs"] = nlohmann::json::array();
   for (const Result& r : results) j["runs"].push_back(to_json(r));
   std::ofstream(dir / "bench.json") << j.dump(2) << '\n';
-  const bool png = write_plot(dir, fs::path(o.case_path).stem().string() + ": front error against run time",
-                              results, cfgs, log);
+  const bool png = write_plot(dir, fs::path(o.case_path).stem().string() + ": " + measure + " error against run time",
+                              axis_label(measure), results, cfgs, log);
   print_table(out, results);
   out << "stages: " << stages << '\n';
   out << "wrote " << (dir / "bench.csv").string() << ", bench.json" << (png ? ", bench.png" : "") << '\n';

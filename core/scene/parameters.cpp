@@ -22,6 +22,8 @@ constexpr std::string_view prescribed_names[] = {"constant", "sinusoid", "table"
 constexpr std::string_view table_quantity_names[] = {"position", "velocity"};
 constexpr std::string_view axis_names[] = {"x", "y"};
 constexpr std::string_view dof_names[] = {"x", "y", "rotation"};
+constexpr std::string_view reference_names[] = {"dam_break_front", "hydrostatic_pressure", "floating_equilibrium",
+                                                "taylor_green_decay"};
 
 }  // namespace
 
@@ -286,6 +288,16 @@ std::span<const Param<BeachSpec>> beach_parameters() {
       param<&B::toe_x>({.key = "toe_x", .unit = "m", .description = "where the slope starts",
                         .required = true}),
       param<&B::slope>({.key = "slope", .description = "rise over run", .range = positive()}),
+  };
+  return params;
+}
+
+// [reference]
+std::span<const Param<ReferenceSpec>> reference_parameters() {
+  using R = ReferenceSpec;
+  static constexpr Param<R> params[] = {
+      param<&R::kind>({.key = "kind", .description = "the reference the case's error is measured against",
+                       .choices = reference_names, .required = true}),
   };
   return params;
 }

@@ -24,6 +24,7 @@ enum class MotionType { free, prescribed, fixed };
 enum class PaddleType { piston, flap };
 enum class PrescribedType { constant, sinusoid, table };
 enum class TableQuantity { position, velocity };
+enum class ReferenceKind { dam_break_front, hydrostatic_pressure, floating_equilibrium, taylor_green_decay };
 
 // [case]
 struct CaseSettings {
@@ -185,6 +186,16 @@ struct ProbeSpec {
   std::string source_location;
 };
 
+// [reference]: what the case's result is measured against (flotsam bench's
+// error column, docs/performance.md; the measures are in core/measure):
+//   dam_break_front       surge front vs Martin & Moyce 1952 and Koshizuka & Oka 1996
+//   hydrostatic_pressure  pressure on the centre line vs the Tait fluid at rest
+//   floating_equilibrium  the body's centre height vs Archimedes
+//   taylor_green_decay    kinetic-energy decay rate vs 16 pi^2 nu / L^2
+struct ReferenceSpec {
+  ReferenceKind kind = ReferenceKind::dam_break_front;
+};
+
 // The whole case.
 struct Scene {
   std::string source_path;  // file the scene was loaded from ("" if built in code)
@@ -201,6 +212,7 @@ struct Scene {
   std::optional<BeachSpec> beach;
   std::vector<GaugeSpec> gauges;
   std::vector<ProbeSpec> probes;
+  std::optional<ReferenceSpec> reference;
 };
 
 }  // namespace flotsam

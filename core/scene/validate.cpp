@@ -1,5 +1,6 @@
 // Cross-field validation: tank and water, resolution, bodies, moorings,
-// paddles, damping zones, beach, gauges and probes.
+// paddles, damping zones, beach, gauges and probes, and that the case has
+// what its [reference] measure needs.
 #include "scene/validate.hpp"
 
 #include <algorithm>
@@ -260,6 +261,31 @@ struct Checker {
       }
     }
   }
+
+  // The [reference] measure needs its case (core/measure; flotsam bench).
+  void reference() const {
+    if (!s.reference) return;
+    const auto need = [&](bool ok, const std::string& what) {
+      if (!ok) fail("reference.kind", "this reference needs " + what);
+    };
+    switch (s.reference->kind) {
+      case ReferenceKind::dam_break_front:
+        need(s.water.size() == 1, "exactly one [[water]] block (the dam-break column)");
+        break;
+      case ReferenceKind::hydrostatic_pressure:
+        need(s.tank.water_depth > 0.0, "still water: tank.water_depth > 0");
+        break;
+      case ReferenceKind::floating_equilibrium:
+        need(s.bodies.size() == 1 && s.bodies[0].motion == MotionType::free, "exactly one [[body]], with motion = \"free\"");
+        need(s.tank.water_depth > 0.0, "still water: tank.water_depth > 0");
+        break;
+      case ReferenceKind::taylor_green_decay:
+        need(s.initial_flow.type == InitialFlowType::taylor_green, "[initial_flow] type = \"taylor_green\"");
+        need(s.fluid.viscosity.model == ViscosityModel::laminar_sps,
+             "a kinematic viscosity: fluid.viscosity = { model = \"laminar_sps\", nu = ... }");
+        break;
+    }
+  }
 };
 
 }  // namespace
@@ -271,6 +297,7 @@ void validate_scene(const Scene& scene, const LoadContext& ctx) {
   check.moorings();
   check.waves();
   check.measurements();
+  check.reference();
 }
 
 }  // namespace flotsam

@@ -109,6 +109,8 @@ std::vector<std::string> scene_differences(const Scene& a, const Scene& b) {
            d.field(n + ".strength", x.strength, y.strength);
          });
 
+  d.field("reference.present", a.reference.has_value(), b.reference.has_value());
+  if (a.reference && b.reference) d.field("reference.kind", a.reference->kind, b.reference->kind);
   d.field("beach.present", a.beach.has_value(), b.beach.has_value());
   if (a.beach && b.beach) {
     d.field("beach.toe_x", a.beach->toe_x, b.beach->toe_x);

@@ -118,6 +118,9 @@ x = 1.5
 [[probe]]
 name = "p1"
 position = [1.0, 0.5]
+
+[reference]
+kind = "hydrostatic_pressure"
 )";
 
 // The example of design.md's "Case files" section, verbatim.

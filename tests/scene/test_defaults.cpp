@@ -26,6 +26,7 @@ TEST(SceneDefaults, MinimalCaseKeepsStructDefaults) {
   EXPECT_EQ(s.source_path, "min.toml");
   EXPECT_EQ(s.source_text, test::minimal_case);
   EXPECT_FALSE(s.beach.has_value());
+  EXPECT_FALSE(s.reference.has_value());
   EXPECT_TRUE(s.bodies.empty());
 }
 
@@ -118,7 +119,7 @@ TEST(SceneParameters, DescriptorsAgreeWithStructDefaults) {
       }
     }
   });
-  EXPECT_EQ(tables, 12u);
+  EXPECT_EQ(tables, 13u);
 }
 
 // The kinds the studio will pick widgets by.

@@ -413,6 +413,31 @@ TEST(SceneErrors, WaveMakersAndBeachAlongTheTank) {
   }
 }
 
+// [reference] kind names a measure; the case must have what that measure needs.
+TEST(SceneErrors, ReferenceKindAndWhatItNeeds) {
+  {
+    const CaseError e = load_error(with_minimal("[reference]\nkind = \"front\"\n"));
+    expect_at(e, 9, 8, "reference.kind");
+    EXPECT_TRUE(contains(e.message, "dam_break_front")) << e.what();
+  }
+  {
+    const CaseError e = load_error(with_minimal("[reference]\nkind = \"floating_equilibrium\"\n"));
+    expect_at(e, 9, 8, "reference.kind");
+    EXPECT_EQ(e.message, "this reference needs exactly one [[body]], with motion = \"free\"");
+  }
+  {
+    const CaseError e = load_error(with_minimal("[reference]\nkind = \"taylor_green_decay\"\n"));
+    EXPECT_EQ(e.message, "this reference needs [initial_flow] type = \"taylor_green\"");
+  }
+  {
+    const CaseError e = load_error(with_minimal("[reference]\nkind = \"dam_break_front\"\n"));
+    EXPECT_EQ(e.message, "this reference needs exactly one [[water]] block (the dam-break column)");
+  }
+  const Scene s = load_case_string(with_minimal("[reference]\nkind = \"hydrostatic_pressure\"\n"), "m.toml");
+  ASSERT_TRUE(s.reference.has_value());
+  EXPECT_EQ(s.reference->kind, ReferenceKind::hydrostatic_pressure);
+}
+
 TEST(SceneErrors, MissingFile) {
   const std::string path = "/nonexistent/flotsam/case.toml";
   try {

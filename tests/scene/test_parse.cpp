@@ -110,6 +110,9 @@ TEST(SceneParse, EveryKeyReachesItsField) {
   EXPECT_EQ(s.probes[0].name, "p1");
   EXPECT_EQ(s.probes[0].position, (Vec2d{1.0, 0.5}));
   EXPECT_EQ(s.probes[0].source_location, "every.toml:95:1");
+
+  ASSERT_TRUE(s.reference.has_value());
+  EXPECT_EQ(s.reference->kind, ReferenceKind::hydrostatic_pressure);
 }
 
 // design.md's example is consistent except that its damping zone and beach lie

@@ -1,9 +1,15 @@
 // `flotsam bench` end to end on a short dam break: bench.csv and bench.json
 // carry speed, memory (the process's peak and the simulation's own arrays)
-// and the front error for each spacing.
+// and the front error for each spacing; and on coarse, short versions of the
+// hydrostatic tank, the buoyant cylinder and the Taylor-Green vortex, each
+// with the error of its own reference (studio/bench_reference.hpp); a case
+// without a reference has an empty error column.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -41,6 +47,8 @@ TEST(CliBench, WritesSpeedMemoryAndFrontErrorPerSpacing) {
     EXPECT_LT(run.at("bytes_per_particle").get<double>(), 1024);
     EXPECT_GE(run.at("peak_rss_mb").get<double>(), run.at("start_rss_mb").get<double>());
     EXPECT_TRUE(run.at("front_error").is_number());  // Koshizuka & Oka's first points lie before 0.1 s
+    EXPECT_EQ(run.at("error_measure"), "dam_break_front");
+    EXPECT_EQ(run.at("error"), run.at("front_error"));
     per_particle.push_back(run.at("bytes_per_particle").get<double>());
   }
 
@@ -52,6 +60,76 @@ TEST(CliBench, WritesSpeedMemoryAndFrontErrorPerSpacing) {
   int rows = 0;
   for (std::string line; std::getline(csv, line);) rows += line.empty() ? 0 : 1;
   EXPECT_EQ(rows, 2);
+}
+
+// bench on a short, coarse version of cases/NAME.toml: one run, its JSON row.
+nlohmann::json bench_row(const std::string& name, const std::string& args, std::string* out = nullptr) {
+  const fs::path dir = cli_test::fresh_test_dir("flotsam_bench");
+  const std::string case_path = std::string(FLOTSAM_SOURCE_DIR) + "/cases/" + name + ".toml";
+  const auto r = cli_test::run_in(FLOTSAM_EXE, "bench " + cli_test::quoted(case_path) + " " + args + " --threads 1 --out out", dir);
+  EXPECT_EQ(r.code, 0) << r.err;
+  if (out != nullptr) *out = r.out;
+  const nlohmann::json j = nlohmann::json::parse(cli_test::slurp(dir / "out" / "bench.json"));
+  EXPECT_EQ(j.at("runs").size(), 1u);
+  // The CSV's general error column is filled in as well.
+  std::stringstream csv(cli_test::slurp(dir / "out" / "bench.csv"));
+  std::string header, row;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  EXPECT_EQ(header.substr(header.size() - std::string("error,error_measure").size()), "error,error_measure");
+  EXPECT_EQ(row.substr(row.rfind(',') + 1), j.at("runs").at(0).at("error_measure").get<std::string>());
+  return j.at("runs").at(0);
+}
+
+TEST(CliBench, HydrostaticPressureError) {
+  std::string out;
+  const nlohmann::json run = bench_row("hydrostatic", "--spacings 0.1 --set case.end_time=0.6", &out);
+  EXPECT_EQ(run.at("error_measure"), "hydrostatic_pressure");
+  ASSERT_TRUE(run.at("error").is_number()) << run.dump();
+  EXPECT_GT(run.at("error").get<double>(), 0.0);
+  EXPECT_TRUE(run.at("front_error").is_null());  // the dam-break keys stay, empty
+  EXPECT_EQ(run.at("reference").at("samples"), 51);  // the last 0.5 s every 0.01 s
+  EXPECT_NEAR(run.at("reference").at("rest_level").get<double>(), 1.0, 0.1);
+  EXPECT_NE(out.find("worst pressure error"), std::string::npos) << out;
+}
+
+TEST(CliBench, FloatingEquilibriumError) {
+  const nlohmann::json run = bench_row("buoyant-cylinder", "--spacings 0.1 --set case.end_time=0.4");
+  EXPECT_EQ(run.at("error_measure"), "floating_equilibrium");
+  ASSERT_TRUE(run.at("error").is_number()) << run.dump();
+  const nlohmann::json& d = run.at("reference");
+  EXPECT_EQ(d.at("size"), 0.5);  // D
+  // error = |centre - Archimedes| / D, in metres in error_m
+  EXPECT_NEAR(run.at("error").get<double>(), std::abs(d.at("error_m").get<double>()) / 0.5, 1e-12);
+  EXPECT_NEAR(d.at("error_m").get<double>(),
+              d.at("centre_y").get<double>() - d.at("archimedes_y").get<double>(), 1e-12);
+  // Archimedes: 0.101 m above the level (design.md)
+  EXPECT_NEAR(d.at("archimedes_y").get<double>() - d.at("level").get<double>(), 0.101, 0.0005);
+}
+
+TEST(CliBench, TaylorGreenDecayRateError) {
+  const nlohmann::json run = bench_row("taylor-green", "--spacings 0.0625 --set case.end_time=0.3");
+  EXPECT_EQ(run.at("error_measure"), "taylor_green_decay");
+  ASSERT_TRUE(run.at("error").is_number()) << run.dump();
+  EXPECT_EQ(run.at("reference").at("samples"), 5);  // t = 0.1, 0.15, ..., 0.3
+  EXPECT_NEAR(run.at("reference").at("exact_rate").get<double>(), 16 * std::numbers::pi * std::numbers::pi / 100, 1e-12);
+  EXPECT_NEAR(run.at("error").get<double>(),
+              std::abs(run.at("reference").at("rate").get<double>() / run.at("reference").at("exact_rate").get<double>() - 1),
+              1e-12);
+}
+
+TEST(CliBench, NoReferenceNoErrorColumn) {
+  const fs::path dir = cli_test::fresh_test_dir("flotsam_bench");
+  std::ofstream(dir / "still.toml") << "[case]\nend_time = 0.05\n[fluid]\nspacing = 0.1\n[tank]\nsize = [1.0, 1.0]\n"
+                                       "water_depth = 0.5\n";
+  const auto r = cli_test::run_in(FLOTSAM_EXE, "bench still.toml --threads 1 --out out", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(cli_test::slurp(dir / "out" / "bench.json"));
+  const auto& run = j.at("runs").at(0);
+  EXPECT_EQ(run.at("error_measure"), "none");
+  EXPECT_TRUE(run.at("error").is_null());
+  EXPECT_EQ(run.at("error_note"), "the case has no [reference]");
+  EXPECT_NE(r.out.find("none (no error)"), std::string::npos) << r.out;
 }
 
 }  // namespace

@@ -5,52 +5,34 @@
 #include <cmath>
 #include <cstdio>
 
+#include "measure/floating_equilibrium.hpp"
 #include "measure/wave_gauge.hpp"
 #include "validation_support.hpp"
 
 namespace flotsam::validation {
-
-double cylinder_centre_above_level(double radius, double submerged_area) {
-  double lo = 0.0, hi = 2 * radius;
-  for (int k = 0; k < 200; ++k) {
-    const double d = 0.5 * (lo + hi), a = radius - d;
-    const double area = radius * radius * std::acos(a / radius) - a * std::sqrt(2 * radius * d - d * d);
-    (area < submerged_area ? lo : hi) = d;
-  }
-  return radius - 0.5 * (lo + hi);
-}
-
 
 // Run the case, average the body's centre height over the last `window` s.
 Floating run_floating(const std::string& csv, const std::vector<std::string>& overrides, double window) {
   Compiled c = load_case("buoyant-cylinder", overrides);
   Floating f;
   const double end = c.model.end_time, width = 2.0;  // cases/buoyant-cylinder.toml tank width
-  const std::vector<double> times = sample_times(0.02, end);
-  double sum = 0, sum_surface = 0;
-  int n = 0;
+  // The centre height over the window and the level (measure/floating_equilibrium.hpp).
+  FloatingEquilibrium eq({.body = 0, .window_start = end - window, .particle_mass = c.model.particle_mass,
+                          .rest_density = kWaterDensity, .body_mass = c.model.bodies[0].mass, .tank_width = width});
+  double sum_surface = 0;
   // The free surface by the kernel-sum gauge, away from the body (near both
-  // side walls, where the tank's sloshing modes cancel in the mean).
+  // side walls, where the tank's sloshing modes cancel in the mean): a diagnosis only.
   const InterpolationOptions io{c.model.kernel, c.model.smoothing_length, c.model.particle_mass};
-  run_to(c, times, [&](double t, const Snapshot& s) {
+  run_to(c, floating_sample_times(end), [&](double t, const Snapshot& s) {
     f.rows.push_back({t, s.bodies[0].y});
+    eq.add(t, s);
     if (t < end - window - 1e-9) return;
-    sum += s.bodies[0].y;
     for (double x : {0.12, 0.25, width - 0.25, width - 0.12}) sum_surface += 0.25 * surface_height(s, x, io, c.model.spacing);
-    ++n;
-    if (t < end - 1e-9) return;
-    double count = 0, volume = 0;
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      if (s.kind[i] != 0) continue;
-      count += 1;
-      volume += c.model.particle_mass / static_cast<double>(s.density[i]);
-    }
-    const double body = c.model.bodies[0].mass / kWaterDensity;
-    f.level = (count * c.model.particle_mass / kWaterDensity + body) / width;
-    f.compressed_level = (volume + body) / width;
   });
-  f.mean_y = sum / n;
-  f.surface = sum_surface / n;
+  f.mean_y = eq.mean_y();
+  f.level = eq.level();
+  f.compressed_level = eq.compressed_level();
+  f.surface = sum_surface / static_cast<double>(eq.samples());
   write_csv(csv, "time,y", f.rows);
   return f;
 }

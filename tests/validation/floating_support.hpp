@@ -1,4 +1,5 @@
 // Floating bodies against Archimedes (issue 3): shared by the floating tests.
+// The measure is measure/floating_equilibrium.hpp's (flotsam bench reports the same).
 // A body at rest displaces its own mass of water, so it floats with a
 // submerged area m / rho. In a finite tank the still-water level is not the
 // initial depth: water was removed where the body started, so the level is
@@ -10,13 +11,14 @@
 #include <string>
 #include <vector>
 
+#include "measure/floating_equilibrium.hpp"
+
 namespace flotsam::validation {
 
 constexpr double kWaterDensity = 1000.0;
 
-// Height of a floating cylinder's centre above the water level: the draft d
-// solves R^2 acos((R - d)/R) - (R - d) sqrt(2 R d - d^2) = A (bisection).
-double cylinder_centre_above_level(double radius, double submerged_area);
+// cylinder_centre_above_level: measure/floating_equilibrium.hpp
+using flotsam::cylinder_centre_above_level;
 
 struct Floating {
   double mean_y = 0, level = 0, compressed_level = 0;  // m

@@ -12,30 +12,26 @@
 
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 
 #include "measure/energy.hpp"
+#include "measure/energy_decay.hpp"
 #include "validation_support.hpp"
 
 namespace flotsam {
 namespace {
 
-// Least-squares slope of log KE against t: the decay rate, 1/s.
+// Least-squares slope of log KE against t over [0.1, 1] s: the decay rate, 1/s
+// (measure/energy_decay.hpp; flotsam bench reports the same).
 double decay_rate(const std::string& spacing) {
   Compiled c = validation::load_case("taylor-green", {"fluid.spacing=" + spacing});
-  std::vector<double> times;
-  for (int k = 0; k <= 18; ++k) times.push_back(0.1 + 0.05 * k);
-  double st = 0, sl = 0, stt = 0, stl = 0;
-  int n = 0;
-  validation::run_to(c, times, [&](double t, const Snapshot& s) {
-    const double l = std::log(fluid_kinetic_energy(s, c.model.particle_mass));
-    st += t; sl += l; stt += t * t; stl += t * l; ++n;
-  });
-  return -(n * stl - st * sl) / (n * stt - st * st);
+  DecayRateFit fit;
+  validation::run_to(c, energy_decay_fit_times(c.model.end_time),
+                     [&](double t, const Snapshot& s) { fit.add(t, fluid_kinetic_energy(s, c.model.particle_mass)); });
+  return fit.rate();
 }
 
 TEST(TaylorGreen, DecayRateConverges) {
-  const double exact = 16.0 * std::numbers::pi * std::numbers::pi / 100.0;
+  const double exact = taylor_green_energy_decay_rate(0.01, 1.0);  // cases/taylor-green.toml: nu, box side
   const double coarse = decay_rate("0.04"), ci = decay_rate("0.02");
   const double e_coarse = std::abs(coarse - exact) / exact, e_ci = std::abs(ci - exact) / exact;
   std::printf("Taylor-Green decay rate: exact %.4f; dx 0.04: %.4f (%.1f%%); dx 0.02: %.4f (%.1f%%)\n", exact,
