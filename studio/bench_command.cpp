@@ -55,6 +55,7 @@ struct Result {
   // error (>= 0, a fraction), the dam break's Martin & Moyce and Koshizuka &
   // Oka figures, the measure's own figures, or a note why there is none.
   ReferenceError ref;
+  std::string stages;  // the step's stages (Model::stages), space-separated
 };
 
 std::vector<Configuration> configurations(const std::vector<std::string>& variants) {
@@ -104,6 +105,7 @@ Result run_one(const BenchOptions& o, const Configuration& cfg, double spacing, 
   const Scene scene = load_case_file(o.case_path, overrides);
   r.spacing = scene.fluid.spacing;
   Compiled c = compile(scene);
+  for (Stage st : c.model.stages) r.stages += std::string(r.stages.empty() ? "" : " ") + stage_name(st);
   if (o.threads > 0) omp_set_num_threads(o.threads);
   const ParticleCounts n0 = count_particles(c.state);
   r.fluid = n0.fluid;
@@ -165,7 +167,8 @@ nlohmann::json to_json(const Result& r) {
           {"error", num(r.ref.error)},
           {"error_measure", r.ref.measure},
           {"error_note", r.ref.note},
-          {"reference", r.ref.details}};
+          {"reference", r.ref.details},
+          {"stages", r.stages}};
 }
 
 Result from_json(const nlohmann::json& j) {
@@ -192,6 +195,7 @@ Result from_json(const nlohmann::json& j) {
   r.ref.measure = j.at("error_measure");
   r.ref.note = j.at("error_note");
   r.ref.details = j.at("reference");
+  r.stages = j.at("stages");
   return r;
 }
 
@@ -409,13 +413,14 @@ CLI::App* add_bench_subcommand(CLI::App& app, BenchOptions& o) {
 
 int bench_command(const BenchOptions& o, std::ostream& out, std::ostream& log) {
   std::vector<Configuration> cfgs;
-  std::string stages;  // the step's stages for this case (the same at every spacing)
   std::string measure;  // the case's reference measure (bench_reference.hpp)
   try {
     cfgs = configurations(o.variants);
-    const Scene scene = load_case_file(o.case_path, o.overrides);  // bad input fails here, before any run
+    // Bad input fails here, before any run. Not compiled here: compiling uses
+    // OpenMP (body particles), and libgomp's threads do not survive fork(),
+    // so a child of a parent that had run a parallel region hangs in its first.
+    const Scene scene = load_case_file(o.case_path, o.overrides);
     measure = reference_kind_name(scene);
-    for (Stage st : compile(scene).model.stages) stages += std::string(stages.empty() ? "" : " ") + stage_name(st);
   } catch (const std::exception& e) {
     log << "flotsam bench: " << e.what() << '\n';
     return kExitBadInput;
@@ -441,6 +446,8 @@ int bench_command(const BenchOptions& o, std::ostream& out, std::ostream& log) {
     }
   }
 
+  // The step's stages for this case (the same at every spacing), as the first run compiled them.
+  const std::string stages = results.empty() ? std::string() : results.front().stages;
   write_csv(dir / "bench.csv", results);
   nlohmann::json j;
   j["case"] = o.case_path;

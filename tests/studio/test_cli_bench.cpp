@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -94,7 +95,14 @@ TEST(CliBench, HydrostaticPressureError) {
 }
 
 TEST(CliBench, FloatingEquilibriumError) {
+  // Two OpenMP threads (ctest gives tests one): compiling a case with a body
+  // runs a parallel region, and a bench that did so in the parent before
+  // fork() hung in the child's first one (libgomp's pool does not survive fork).
+  const char* before = std::getenv("OMP_NUM_THREADS");
+  const std::string saved = before != nullptr ? before : "";
+  setenv("OMP_NUM_THREADS", "2", 1);
   const nlohmann::json run = bench_row("buoyant-cylinder", "--spacings 0.1 --set case.end_time=0.4");
+  if (before != nullptr) setenv("OMP_NUM_THREADS", saved.c_str(), 1); else unsetenv("OMP_NUM_THREADS");
   EXPECT_EQ(run.at("error_measure"), "floating_equilibrium");
   ASSERT_TRUE(run.at("error").is_number()) << run.dump();
   const nlohmann::json& d = run.at("reference");
