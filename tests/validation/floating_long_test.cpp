@@ -28,7 +28,7 @@ TEST(Floating, BoxFloatsFlat) {
                                    "body.cylinder.density=500", "body.cylinder.position=[1.0, 1.5]",
                                    "body.cylinder.dofs=[\"x\", \"y\"]"},
                                   2.0);
-  check_floating("box rho 500", f, 0.15 - 500.0 / kWaterDensity * 0.3, 0.3);
+  check_floating("box rho 500", f, box_centre_above_level(0.5, 0.3, 500.0 / kWaterDensity * 0.5 * 0.3), 0.3);
 }
 
 }  // namespace

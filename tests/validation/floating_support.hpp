@@ -17,8 +17,8 @@ namespace flotsam::validation {
 
 constexpr double kWaterDensity = 1000.0;
 
-// cylinder_centre_above_level: measure/floating_equilibrium.hpp
-using flotsam::cylinder_centre_above_level;
+// Archimedes' heights (cylinder_centre_above_level, box_centre_above_level):
+// measure/floating_equilibrium.hpp, included above.
 
 struct Floating {
   double mean_y = 0, level = 0, compressed_level = 0;  // m
