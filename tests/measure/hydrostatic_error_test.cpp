@@ -77,7 +77,9 @@ TEST(HydrostaticProfile, ExactColumnHasNoErrorAwayFromTheFloor) {
   for (const HydrostaticRow& row : r.rows) {
     // Beyond the kernel's support (2h = 2.6 dx) from the floor the
     // interpolation sees a symmetric lattice: the exact pressure comes back.
-    if (row.y > 2.6 * dx) EXPECT_LT(row.relative_error, 1e-4) << "y " << row.y;
+    if (row.y > 2.6 * dx) {
+      EXPECT_LT(row.relative_error, 1e-4) << "y " << row.y;
+    }
   }
   // At the floor the support is cut: the Shepard mean leans upwards, by
   // about rho g dx / 2 of the ~rho g H there.

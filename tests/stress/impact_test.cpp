@@ -26,7 +26,9 @@ void expect_impact_survived(Compiled& c, double end_time, const std::string& wha
   ASSERT_FALSE(end.diverged) << what << ": " << end.reason;
   ASSERT_FALSE(end.hung) << what;
   stress::expect_contained(c, 0.5 * c.model.spacing, what);
-  if (!may_spill) EXPECT_EQ(c.state.removed, 0u) << what;
+  if (!may_spill) {
+    EXPECT_EQ(c.state.removed, 0u) << what;
+  }
   EXPECT_EQ(count_particles(c.state).fluid + c.state.removed, fluid0) << what << ": every particle kept or counted";
 }
 
