@@ -108,6 +108,7 @@ struct Lanes {
   alignas(64) T x[n], y[n], vx[n], vy[n], rho[n], pr[n], fluid[n];
   alignas(64) T txx[n], txy[n], tyy[n];  // T / rho (laminar_sps only)
   alignas(64) T ax[n], ay[n], dr[n], visc[n];  // the sums
+  alignas(64) T half_gradient[n];  // k of the hydrostatic density gradient (Fourtakas only), kg s^2/m^5
 };
 
 // Constants of the pair terms. rho_base is subtracted from the densities the
@@ -115,7 +116,7 @@ struct Lanes {
 template <class T>
 struct PairConstants {
   T h, support2, min_r2, eta2, mass, alpha_c0_h, four_nu_mass, two_delta_h_c0;
-  T rho0_over_c0sq, compress_a1, compress_a2, half_inv_rho0, excess_shift;  // Fourtakas (fourtakas_2019.hpp)
+  T rho0_over_c0sq, compress_a1, compress_a2, inv_rho0, excess_shift;  // Fourtakas (fourtakas_2019.hpp)
   T gx, gy, rho_base;
 };
 
@@ -150,12 +151,15 @@ FLOTSAM_VECTOR_CLONES void pair_run(const PairConstants<T>& c, const Kernel& ker
   // and would stop the if-conversion the vectoriser needs.
   const T h = c.h, support2 = c.support2, min_r2 = c.min_r2, eta2 = c.eta2, mass = c.mass;
   const T alpha_c0_h = c.alpha_c0_h, four_nu_mass = c.four_nu_mass, two_delta_h_c0 = c.two_delta_h_c0;
-  const T rho0_over_c0sq = c.rho0_over_c0sq, compress_a1 = c.compress_a1, compress_a2 = c.compress_a2;
-  const T half_inv_rho0 = c.half_inv_rho0, excess_shift = c.excess_shift;
   const T gx = c.gx, gy = c.gy, rho_base2 = c.rho_base + c.rho_base;
   for (std::uint32_t j = b; j < e; ++j) {
     const T xj = f.x[j] + sx, yj = f.y[j] + sy, vxj = f.vx[j], vyj = f.vy[j];
     const T rhoj = f.rho[j], prj = f.pterm[j], volj = f.vol[j], fj = f.fluid[j];
+    T kj = 0;  // the neighbour's half hydrostatic gradient (Fourtakas), once per neighbour
+    if constexpr (kDiffusion == DiffusionModel::fourtakas) {
+      kj = fourtakas_2019_half_gradient(c.rho0_over_c0sq, c.compress_a1, c.compress_a2,
+                                        rhoj * c.inv_rho0 + c.excess_shift);
+    }
     T txxj = 0, txyj = 0, tyyj = 0;
     if constexpr (kViscosity == ViscosityModel::laminar_sps) {
       txxj = f.txx[j]; txyj = f.txy[j]; tyyj = f.tyy[j];
@@ -177,10 +181,7 @@ FLOTSAM_VECTOR_CLONES void pair_run(const PairConstants<T>& c, const Kernel& ker
       if constexpr (kDiffusion != DiffusionModel::none) {
         T drho = rhoj - L.rho[l];
         if constexpr (kDiffusion == DiffusionModel::fourtakas) {
-          // u - 1 of the pair's mean density (the loop's densities are rho - rho_base)
-          const T mean_excess = (rhoj + L.rho[l]) * half_inv_rho0 + excess_shift;
-          drho -= fourtakas_2019_hydrostatic_difference(rho0_over_c0sq, compress_a1, compress_a2, mean_excess,
-                                                        -(gx * dx + gy * dy));
+          drho -= (L.half_gradient[l] + kj) * -(gx * dx + gy * dy);  // rho^H_ji, g . r_ji = -g . r_ij
         }
         const T diffusion = molteni_colagrossi_2009_term(two_delta_h_c0, drho, F, r2, inv_r2_eta2, volj);
         L.dr[l] += pair ? diffusion * L.fluid[l] * fj : T(0);  // fluid-fluid pairs only
@@ -231,7 +232,7 @@ void interact(const FluidParameters& prm, const ParticleArrays& P, const Neighbo
                         T(prm.rest_density * prm.rest_density / (prm.eos_gamma * prm.eos_stiffness)),
                         T(Real(2) - prm.eos_gamma),
                         T((Real(2) - prm.eos_gamma) * (Real(1) - prm.eos_gamma) / Real(2)),
-                        T(Real(0.5) / prm.rest_density),
+                        T(Real(1) / prm.rest_density),
                         T(rho_base / prm.rest_density - Real(1)),
                         T(prm.gravity[0]),
                         T(prm.gravity[1]),
@@ -298,6 +299,10 @@ void interact(const FluidParameters& prm, const ParticleArrays& P, const Neighbo
         L.txx[l] = L.txy[l] = L.tyy[l] = 0;
       }
       L.ax[l] = L.ay[l] = L.dr[l] = L.visc[l] = 0;
+      L.half_gradient[l] = kDiffusion == DiffusionModel::fourtakas
+                               ? fourtakas_2019_half_gradient(c.rho0_over_c0sq, c.compress_a1, c.compress_a2,
+                                                              L.rho[l] * c.inv_rho0 + c.excess_shift)
+                               : T(0);
     }
     for_each_neighbour_run(grid, grid.cell_of[first], grid.cell_of[end - 1],
                            [&](std::uint32_t b, std::uint32_t e, Real sx, Real sy) {
