@@ -12,6 +12,7 @@
 #include "measure/floating_equilibrium.hpp"
 #include "measure/hydrostatic_error.hpp"
 #include "measure/surge_front.hpp"
+#include "scene/parameters.hpp"
 
 namespace flotsam::cli {
 
@@ -19,8 +20,12 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-constexpr const char* kind_names[] = {"dam_break_front", "hydrostatic_pressure", "floating_equilibrium",
-                                      "taylor_green_decay"};
+// A kind's name as the case file spells it: the [reference] parameter's choices.
+std::string kind_name(ReferenceKind kind) {
+  for (const auto& p : reference_parameters())
+    if (p.key == "kind") return std::string(p.choices[static_cast<std::size_t>(kind)]);
+  return "none";
+}
 
 // No measure: the error column stays empty, with the reason.
 class NoMeasure final : public ReferenceMeasure {
@@ -51,7 +56,7 @@ class DamBreakFront final : public ReferenceMeasure {
     mm_ = read_reference_curve(refdata + "/martin_moyce_1952_n2_a1.125in.txt");
     ko_ = read_reference_curve(refdata + "/koshizuka_oka_1996_front.txt");
   }
-  std::string name() const override { return kind_names[0]; }
+  std::string name() const override { return kind_name(ReferenceKind::dam_break_front); }
   std::vector<double> sample_times() const override {
     std::vector<double> times;
     for (const auto* ref : {&mm_, &ko_}) {
@@ -114,7 +119,7 @@ class HydrostaticPressure final : public ReferenceMeasure {
                   .fluid = {model.rest_density, std::hypot(model.gravity[0], model.gravity[1]), model.eos_stiffness,
                             model.eos_gamma},
                   .interpolation = {model.kernel, model.smoothing_length, model.particle_mass}}) {}
-  std::string name() const override { return kind_names[1]; }
+  std::string name() const override { return kind_name(ReferenceKind::hydrostatic_pressure); }
   std::vector<double> sample_times() const override { return hydrostatic_sample_times(end_time_); }
   void add(double, const Snapshot& s) override { profile_.add(s); }
   ReferenceError result() const override {
@@ -150,7 +155,7 @@ class FloatingHeight final : public ReferenceMeasure {
       : end_time_(model.end_time), above_level_(above_level), size_(size),
         eq_({.body = 0, .window_start = 0.5 * model.end_time, .particle_mass = model.particle_mass,
              .rest_density = model.rest_density, .body_mass = model.bodies.at(0).mass, .tank_width = width}) {}
-  std::string name() const override { return kind_names[2]; }
+  std::string name() const override { return kind_name(ReferenceKind::floating_equilibrium); }
   std::vector<double> sample_times() const override { return floating_sample_times(end_time_); }
   void add(double t, const Snapshot& s) override { eq_.add(t, s); }
   ReferenceError result() const override {
@@ -179,7 +184,7 @@ class TaylorGreenDecay final : public ReferenceMeasure {
  public:
   TaylorGreenDecay(const Scene& scene, const Model& model)
       : model_(model), exact_(taylor_green_energy_decay_rate(model.kinematic_viscosity, scene.tank.size[0])) {}
-  std::string name() const override { return kind_names[3]; }
+  std::string name() const override { return kind_name(ReferenceKind::taylor_green_decay); }
   std::vector<double> sample_times() const override { return energy_decay_fit_times(model_.end_time); }
   void add(double t, const Snapshot& s) override { fit_.add(t, fluid_kinetic_energy(s, model_.particle_mass)); }
   ReferenceError result() const override {
@@ -215,8 +220,8 @@ bool is_dam_break(const Scene& s) {
 }
 
 std::string reference_kind_name(const Scene& scene) {
-  if (scene.reference) return kind_names[static_cast<int>(scene.reference->kind)];
-  return is_dam_break(scene) ? kind_names[0] : "none";
+  if (scene.reference) return kind_name(scene.reference->kind);
+  return is_dam_break(scene) ? kind_name(ReferenceKind::dam_break_front) : "none";
 }
 
 std::unique_ptr<ReferenceMeasure> reference_measure(const Scene& scene, const Model& model,
@@ -256,22 +261,31 @@ std::unique_ptr<ReferenceMeasure> reference_measure(const Scene& scene, const Mo
   return none(kind, "unknown reference");
 }
 
-std::string describe_measure(const std::string& m) {
+namespace {
+
+// What the error column is, for each measure
+std::string error_in_words(const std::string& m) {
   if (m == "dam_break_front")
     return "front_error: mean |Z - Z_ref| / Z_ref over the Martin & Moyce (1952) and Koshizuka & Oka "
-           "(1996) points up to the end time; particle_steps_per_s counts fluid and boundary particles";
+           "(1996) points up to the end time";
   if (m == "hydrostatic_pressure")
     return "error: worst |p - p_exact| / p_exact on the tank's centre line from dx to 3 dx below the surface, p "
            "the SPH pressure averaged over the last 0.5 s, p_exact the Tait fluid at rest below the level of the "
-           "water's volume (measure/hydrostatic_error.hpp); particle_steps_per_s counts fluid and boundary particles";
+           "water's volume (measure/hydrostatic_error.hpp)";
   if (m == "floating_equilibrium")
     return "error: |y - y_Archimedes| / D, y the body's centre averaged over the second half of the run, "
            "y_Archimedes the height where it displaces its own mass above the level (fluid count x dx^2 + m / rho) "
-           "/ width (measure/floating_equilibrium.hpp); particle_steps_per_s counts fluid and boundary particles";
+           "/ width (measure/floating_equilibrium.hpp)";
   if (m == "taylor_green_decay")
     return "error: |r - 16 pi^2 nu / L^2| / (16 pi^2 nu / L^2), r the kinetic-energy decay rate fitted over "
-           "t in [0.1, 1] s (measure/energy_decay.hpp); particle_steps_per_s counts fluid and boundary particles";
-  return "no error: the case has no reference measure; particle_steps_per_s counts fluid and boundary particles";
+           "t in [0.1, 1] s (measure/energy_decay.hpp)";
+  return "no error: the case has no reference measure";
+}
+
+}  // namespace
+
+std::string describe_measure(const std::string& m) {
+  return error_in_words(m) + "; particle_steps_per_s counts fluid and boundary particles";
 }
 
 std::string axis_label(const std::string& m) {

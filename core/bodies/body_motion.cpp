@@ -263,9 +263,4 @@ RigidAcceleration body_acceleration(const BodyModel& m, const BodyConstants& k, 
   return r;
 }
 
-Vec2d body_point_acceleration(const BodyModel& m, const BodyConstants& k, const std::vector<PaddleDrive>& paddles,
-                              const BodyState& b, double t, Vec2d arm) {
-  return body_acceleration(m, k, paddles, b, t).at(arm);
-}
-
 }  // namespace flotsam

@@ -76,9 +76,6 @@ struct RigidAcceleration {
 RigidAcceleration body_acceleration(const BodyModel& model, const BodyConstants& k,
                                     const std::vector<PaddleDrive>& paddles, const BodyState& state, double t);
 
-// body_acceleration(...).at(arm)
-Vec2d body_point_acceleration(const BodyModel& model, const BodyConstants& k, const std::vector<PaddleDrive>& paddles,
-                              const BodyState& state, double t, Vec2d arm);
 
 // Index of the body that owns particle id `id` (ids are contiguous per body).
 std::size_t body_of_particle(const std::vector<BodyModel>& models, std::uint32_t id);

@@ -26,4 +26,13 @@ double fluid_mean_speed(const Snapshot& snap) {
   return n ? sum / static_cast<double>(n) : 0.0;
 }
 
+double fluid_volume(const Snapshot& snap, double particle_mass) {
+  double volume = 0.0;
+  for (std::size_t i = 0; i < snap.size(); ++i) {
+    if (snap.kind[i] != static_cast<std::uint8_t>(ParticleKind::fluid)) continue;
+    volume += particle_mass / static_cast<double>(snap.density[i]);
+  }
+  return volume;
+}
+
 }  // namespace flotsam

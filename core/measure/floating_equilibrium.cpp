@@ -1,8 +1,10 @@
 #include "measure/floating_equilibrium.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "measure/energy.hpp"
 #include "sph/particles.hpp"
 
 namespace flotsam {
@@ -31,15 +33,11 @@ void FloatingEquilibrium::add(double t, const Snapshot& s) {
   if (t < o_.window_start - 1e-9) return;
   sum_ += s.bodies.at(o_.body).y;
   ++n_;
-  double count = 0, volume = 0;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s.kind[i] != static_cast<std::uint8_t>(ParticleKind::fluid)) continue;
-    count += 1;
-    volume += o_.particle_mass / static_cast<double>(s.density[i]);
-  }
+  const auto count = static_cast<double>(
+      std::count(s.kind.begin(), s.kind.end(), static_cast<std::uint8_t>(ParticleKind::fluid)));
   const double body = o_.body_mass / o_.rest_density;
   level_ = (count * o_.particle_mass / o_.rest_density + body) / o_.tank_width;
-  compressed_level_ = (volume + body) / o_.tank_width;
+  compressed_level_ = (fluid_volume(s, o_.particle_mass) + body) / o_.tank_width;
 }
 
 double FloatingEquilibrium::mean_y() const {

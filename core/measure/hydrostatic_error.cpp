@@ -5,7 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "sph/particles.hpp"
+#include "measure/energy.hpp"
 
 namespace flotsam {
 
@@ -30,11 +30,7 @@ HydrostaticProfile::HydrostaticProfile(const HydrostaticOptions& options) : o_(o
 }
 
 void HydrostaticProfile::add(const Snapshot& s) {
-  double volume = 0.0;
-  for (std::size_t i = 0; i < s.size(); ++i)
-    if (s.kind[i] == static_cast<std::uint8_t>(ParticleKind::fluid))
-      volume += o_.interpolation.particle_mass / static_cast<double>(s.density[i]);
-  level_sum_ += volume / o_.tank_width;
+  level_sum_ += fluid_volume(s, o_.interpolation.particle_mass) / o_.tank_width;
   const std::vector<double> p = interpolate_pressure(s, points_, o_.interpolation);
   for (std::size_t k = 0; k < p.size(); ++k) pressure_sum_[k] += p[k];
   ++samples_;

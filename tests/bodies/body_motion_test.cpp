@@ -246,7 +246,7 @@ TEST(PaddleMotion, SteeringLeavesNoJumpInPositionOrVelocity) {
 }  // namespace
 }  // namespace flotsam
 
-// ---- body_point_acceleration: the a_w of Adami et al.'s boundary pressure ----
+// ---- body_acceleration(...).at(arm): the a_w of Adami et al.'s boundary pressure ----
 
 namespace flotsam {
 namespace {
@@ -263,7 +263,7 @@ TEST(BodyPointAcceleration, SinusoidLawGivesItsSecondDerivative) {
   const BodyConstants k;
   const double t = 0.7;
   BodyState b;
-  const Vec2d a = body_point_acceleration(m, k, {}, b, t, {0.0, 0.0});
+  const Vec2d a = body_acceleration(m, k, {}, b, t).at({0.0, 0.0});
   // x(t) = A (sin(w t + phi) - sin phi): x'' = -A w^2 sin(w t + phi)
   EXPECT_NEAR(a[0], -0.1 * 9.0 * std::sin(3.0 * t + 0.4), 1e-6);
   EXPECT_NEAR(a[1], 0.0, 1e-9);
@@ -282,14 +282,14 @@ TEST(BodyPointAcceleration, FreeBodyFromItsLoadsPlusCentripetalAndTangentialTerm
   b.fluid_torque = 1.0;  // alpha = 2 rad/s^2
   b.angular_velocity = 3.0;
   const Vec2d arm{0.1, 0.0};
-  const Vec2d a = body_point_acceleration(m, k, {}, b, 0.0, arm);
+  const Vec2d a = body_acceleration(m, k, {}, b, 0.0).at(arm);
   // A = (2/2, 30/2 - 9.81); alpha z x arm = (0, 0.2); -omega^2 arm = (-0.9, 0)
   EXPECT_NEAR(a[0], 1.0 - 0.9, 1e-12);
   EXPECT_NEAR(a[1], 15.0 - 9.81 + 0.2, 1e-12);
   // A degree of freedom held: no acceleration in it.
   m.dofs = {true, false, false};
   b.angular_velocity = 0;
-  const Vec2d held = body_point_acceleration(m, k, {}, b, 0.0, arm);
+  const Vec2d held = body_acceleration(m, k, {}, b, 0.0).at(arm);
   EXPECT_NEAR(held[0], 1.0, 1e-12);
   EXPECT_EQ(held[1], 0.0);
 }
@@ -305,10 +305,10 @@ TEST(BodyPointAcceleration, ASteeredPaddleTakesItsDrivesAcceleration) {
   const double t = 4.0;
   const double phase = drive_at(drives[0], t).phase;
   BodyState b;
-  const Vec2d a = body_point_acceleration(m, BodyConstants{}, drives, b, t, {0.0, 0.0});
+  const Vec2d a = body_acceleration(m, BodyConstants{}, drives, b, t).at({0.0, 0.0});
   EXPECT_NEAR(a[0], -0.04 * 25.0 * std::sin(phase), 1e-5);
   // Without the drives: the compiled law's
-  const Vec2d c = body_point_acceleration(m, BodyConstants{}, {}, b, t, {0.0, 0.0});
+  const Vec2d c = body_acceleration(m, BodyConstants{}, {}, b, t).at({0.0, 0.0});
   EXPECT_NEAR(c[0], -0.086 * 9.0 * std::sin(3.0 * t), 1e-5);
   EXPECT_GT(std::abs(a[0] - c[0]), 0.1);
 }
@@ -318,7 +318,7 @@ TEST(BodyPointAcceleration, FixedBodyHasNone) {
   m.motion = MotionType::fixed;
   BodyState b;
   b.fluid_force = {100.0, 100.0};
-  const Vec2d a = body_point_acceleration(m, BodyConstants{}, {}, b, 1.0, {1.0, 1.0});
+  const Vec2d a = body_acceleration(m, BodyConstants{}, {}, b, 1.0).at({1.0, 1.0});
   EXPECT_EQ(a[0], 0.0);
   EXPECT_EQ(a[1], 0.0);
 }
