@@ -31,18 +31,30 @@ TARGETS=("$@")
 export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}fast_unwind_on_malloc=0:allocator_may_return_null=1"
 export LSAN_OPTIONS="${LSAN_OPTIONS:+$LSAN_OPTIONS:}suppressions=$ROOT/tests/fuzz/lsan.supp:print_suppressions=0"
 
-status=0
+# The targets run at the same time (one core each; CI has two), then report.
 for t in "${TARGETS[@]}"; do
   exe="$BUILD/tests/fuzz/$t"
   seeds="$ROOT/tests/fuzz/corpus/$t"
   [[ -x "$exe" ]] || { echo "fuzz: $exe not built (cmake --build --preset fuzz)" >&2; exit 1; }
   [[ -d "$seeds" ]] || { echo "fuzz: no seed corpus $seeds" >&2; exit 1; }
+done
+declare -A PIDS=()
+for t in "${TARGETS[@]}"; do
   work="$BUILD/fuzz/$t"
   mkdir -p "$work/corpus"
+  "$BUILD/tests/fuzz/$t" -seed=1 -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 \
+    -print_final_stats=1 -artifact_prefix="$work/" "$work/corpus" "$ROOT/tests/fuzz/corpus/$t" \
+    >"$work/fuzz.log" 2>&1 &
+  PIDS[$t]=$!
+done
+
+status=0
+for t in "${TARGETS[@]}"; do
+  work="$BUILD/fuzz/$t"
+  seeds="$ROOT/tests/fuzz/corpus/$t"
   log="$work/fuzz.log"
   rc=0
-  "$exe" -seed=1 -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 \
-    -print_final_stats=1 -artifact_prefix="$work/" "$work/corpus" "$seeds" >"$log" 2>&1 || rc=$?
+  wait "${PIDS[$t]}" || rc=$?
   execs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)"
   rate="$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)"
   inputs="$(find "$work/corpus" -type f | wc -l)"

@@ -14,7 +14,7 @@ constexpr std::string_view viscosity_names[] = {"artificial", "laminar_sps"};
 constexpr std::string_view diffusion_names[] = {"fourtakas", "molteni", "none"};
 constexpr std::string_view integrator_names[] = {"symplectic", "verlet"};
 constexpr std::string_view shifting_names[] = {"none", "fickian", "sun_2017"};
-constexpr std::string_view initial_flow_names[] = {"none", "taylor_green"};
+constexpr std::string_view initial_flow_names[] = {"none", "taylor_green", "progressive_wave"};
 constexpr std::string_view shape_names[] = {"wedge", "cylinder", "box", "polygon"};
 constexpr std::string_view motion_names[] = {"free", "prescribed", "fixed"};
 constexpr std::string_view paddle_names[] = {"piston", "flap"};
@@ -136,6 +136,9 @@ std::span<const Param<InitialFlow>> initial_flow_parameters() {
       param<&I::speed>({.key = "speed", .unit = "m/s", .description = "velocity amplitude U",
                         .range = positive(),
                         .applies_to = only(InitialFlowType::taylor_green)}),
+      param<&I::amplitude>({.key = "amplitude", .unit = "m",
+                            .description = "wave amplitude H / 2 (one wavelength over the periodic tank)",
+                            .range = positive(), .applies_to = only(InitialFlowType::progressive_wave)}),
   };
   return params;
 }

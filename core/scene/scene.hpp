@@ -18,7 +18,7 @@ enum class ViscosityModel { artificial, laminar_sps };
 enum class DiffusionModel { fourtakas, molteni, none };
 enum class IntegratorType { symplectic, verlet };
 enum class ShiftingModel { none, fickian, sun_2017 };
-enum class InitialFlowType { none, taylor_green };
+enum class InitialFlowType { none, taylor_green, progressive_wave };
 enum class ShapeType { wedge, cylinder, box, polygon };
 enum class MotionType { free, prescribed, fixed };
 enum class PaddleType { piston, flap };
@@ -93,6 +93,7 @@ struct WaterBlock {
 struct InitialFlow {
   InitialFlowType type = InitialFlowType::none;
   double speed = 1.0;  // velocity amplitude U, m/s (taylor_green)
+  double amplitude = 0.05;  // wave amplitude a = H / 2, m (progressive_wave; wavelength = tank width)
 };
 
 // [[body]].shape

@@ -224,6 +224,21 @@ struct Checker {
         fail(path + ".x", "x " + fmt(z.x) + " is outside the tank " + width);
       }
     }
+    if (s.initial_flow.type == InitialFlowType::progressive_wave) {
+      // One wavelength over the tank: it must wrap in x and stand on still water.
+      if (!s.tank.periodic[0]) {
+        fail("initial_flow.type", "a progressive wave needs a tank periodic in x: tank.periodic = [\"x\"]");
+      }
+      if (!(s.tank.water_depth > 0.0)) {
+        fail("initial_flow.type", "a progressive wave needs still water: tank.water_depth > 0");
+      }
+      const double a = s.initial_flow.amplitude;
+      if (!(a < 0.5 * s.tank.water_depth) || s.tank.water_depth + a > s.tank.size[1]) {
+        fail("initial_flow.amplitude", "amplitude " + fmt(a) + " must be under half the water depth " +
+                                           fmt(s.tank.water_depth) + " and its crest under the tank top " +
+                                           fmt(s.tank.size[1]));
+      }
+    }
     if (s.beach && !(s.beach->toe_x >= 0.0 && s.beach->toe_x < s.tank.size[0])) {
       fail("beach.toe_x", "toe_x = " + fmt(s.beach->toe_x) + " is outside the tank [0, " +
                               fmt(s.tank.size[0]) + ")");

@@ -24,7 +24,7 @@ double expected_max_speed(const Scene& scene, const ParticleArrays& p, double ro
   }
   double v = std::sqrt(2.0 * g * (top + 0.5 * row));  // to the water surface
   for (const WaterBlock& b : scene.water) v = std::max(v, std::hypot(b.velocity[0], b.velocity[1]));
-  if (scene.initial_flow.type != InitialFlowType::none) v = std::max(v, scene.initial_flow.speed);
+  if (scene.initial_flow.type == InitialFlowType::taylor_green) v = std::max(v, scene.initial_flow.speed);
   for (const BodySpec& b : scene.bodies) v = std::max(v, std::hypot(b.velocity[0], b.velocity[1]));
   return v;
 }
@@ -137,6 +137,9 @@ Compiled compile(const Scene& scene) {
     impact_start_warnings(scene, m.still_water_surface, m.warnings);
   }
   if (scene.initial_flow.type == InitialFlowType::taylor_green) set_taylor_green(scene, eos, s.particles);
+  if (scene.initial_flow.type == InitialFlowType::progressive_wave) {
+    set_progressive_wave(scene, m.still_water_surface, eos, s.particles);
+  }
 
   // Neighbour grid over the domain.
   if (!configure_grid(s.grid, {static_cast<Real>(m.domain_min[0]), static_cast<Real>(m.domain_min[1])},

@@ -20,4 +20,18 @@ void set_hydrostatic_density(const Scene& scene, const WaterLattice& lattice, co
 //   p = -(rho0 U^2 / 4) (cos 2kx + cos 2ky);  density from the EOS.
 void set_taylor_green(const Scene& scene, const TaitEos& eos, ParticleArrays& p);
 
+// A linear progressive (Airy) wave, one wavelength L = size[0] over the tank
+// periodic in x, on water of depth d (the sampled still-water surface over the
+// floor at y = 0); k = 2 pi / L, omega^2 = g k tanh(k d) (Dean & Dalrymple
+// 1991, ch. 3). Each water particle at its still position (x0, z0 = y0 - d)
+// moves by its orbit's displacement at t = 0:
+//   xi = -a cosh(k(z0 + d)) / sinh(kd) sin(k x0),  zeta = a sinh(k(z0 + d)) / sinh(kd) cos(k x0),
+// takes the orbit's velocity u = a omega cosh(..)/sinh(kd) cos(k x0),
+// v = a omega sinh(..)/sinh(kd) sin(k x0), and adds to its hydrostatic
+// pressure -rho0 g zeta + rho0 g a cosh(k(z0 + d)) / cosh(kd) cos(k x0) (zero
+// at the displaced surface). Wall particles take the dynamic part only.
+// Returns the wave period 2 pi / omega.
+double set_progressive_wave(const Scene& scene, double still_water_surface, const TaitEos& eos,
+                            ParticleArrays& p);
+
 }  // namespace flotsam

@@ -413,6 +413,22 @@ TEST(SceneErrors, WaveMakersAndBeachAlongTheTank) {
   }
 }
 
+// A progressive wave spans the tank periodic in x, over still water, below the tank top.
+TEST(SceneErrors, ProgressiveWaveNeedsAPeriodicTankAndAnAmplitudeThatFits) {
+  {
+    const CaseError e = load_error(with_minimal("[initial_flow]\ntype = \"progressive_wave\"\n"));
+    expect_at(e, 9, 8, "initial_flow.type");
+    EXPECT_EQ(e.message, "a progressive wave needs a tank periodic in x: tank.periodic = [\"x\"]");
+  }
+  {
+    const CaseError e = load_error(
+        "[fluid]\nspacing = 0.05\n\n[tank]\nsize = [2.0, 1.0]\nwater_depth = 0.5\nperiodic = [\"x\"]\n\n"
+        "[initial_flow]\ntype = \"progressive_wave\"\namplitude = 0.3\n");
+    expect_at(e, 11, 13, "initial_flow.amplitude");
+    EXPECT_EQ(e.message, "amplitude 0.3 must be under half the water depth 0.5 and its crest under the tank top 1");
+  }
+}
+
 // [reference] kind names a measure; the case must have what that measure needs.
 TEST(SceneErrors, ReferenceKindAndWhatItNeeds) {
   {

@@ -26,7 +26,8 @@ target_compile_definitions(body_validation_long_tests PRIVATE
 
 # Waves (issue 5): the flume (cases/regular-waves.toml) and the moored buoy
 # (cases/moored-buoy-waves.toml) at CI resolution, dx 0.05; the flume's 5%
-# height criterion at dx 0.025 under label "long" (docs/waves.md).
+# height criterion at dx 0.025 and the progressive wave's damping
+# (cases/progressive-wave.toml) under label "long" (docs/waves.md).
 flotsam_add_test(waves_validation_tests
   SOURCES validation_support.cpp waves_support.cpp flume_test.cpp moored_buoy_test.cpp
   LIBS flotsam_measure flotsam_scene
@@ -34,7 +35,7 @@ flotsam_add_test(waves_validation_tests
 target_compile_definitions(waves_validation_tests PRIVATE
   FLOTSAM_VALIDATION_OUT="${PROJECT_BINARY_DIR}/validation")
 flotsam_add_test(waves_validation_long_tests
-  SOURCES validation_support.cpp waves_support.cpp flume_long_test.cpp
+  SOURCES validation_support.cpp waves_support.cpp flume_long_test.cpp progressive_wave_long_test.cpp
   LIBS flotsam_measure flotsam_scene
   LABELS long)
 target_compile_definitions(waves_validation_long_tests PRIVATE

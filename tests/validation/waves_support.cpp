@@ -17,6 +17,7 @@ WaveRun run_waves(const std::string& name, const std::vector<std::string>& overr
   const Model& m = c.model;
   WaveRun run;
   run.still_water_depth = m.still_water_depth;
+  run.still_water_surface = m.still_water_surface;
   run.gauges.resize(m.gauges.size());
   std::size_t bodies = 0;
   for (const BodyModel& b : m.bodies) bodies += !b.paddle;

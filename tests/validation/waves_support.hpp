@@ -19,6 +19,7 @@ struct WaveRun {
   std::vector<WaveRecord> gauges;  // [case gauges]
   std::vector<BodyRecord> bodies;  // [case bodies] (paddles left out)
   double still_water_depth = 0;    // m, as sampled
+  double still_water_surface = 0;  // m, as sampled and compressed (Model::still_water_surface)
 };
 
 // Run cases/NAME.toml with overrides to its end time; writes the gauge records

@@ -1,0 +1,50 @@
+// A progressive wave round a periodic flume (cases/progressive-wave.toml): one
+// 5.2 m wavelength of H = 0.2 m on 1 m of water, no paddle, no beach. Over
+// five periods at dx 0.05 (h = 2 dx, water's viscosity) each gauge's record
+// has linear theory's period, omega^2 = g k tanh(kd), within 1%, and its
+// amplitude, the first harmonic over each period, falls by less than 3% per
+// period (measured 0.7-1.8% at dx 0.05, 0.4-1.1% at dx 0.025; at h = 1.4 dx
+// it is 9% at both: docs/waves.md, session 7). Label long: about 80 s on one core.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <numbers>
+
+#include "waves_support.hpp"
+
+namespace flotsam::validation {
+namespace {
+
+TEST(ProgressiveWaveLong, KeepsItsPeriodAndItsHeightRoundThePeriodicFlume) {
+  const WaveRun run = run_waves("progressive-wave", {"case.end_time=10"}, "progressive_wave.csv");
+  ASSERT_EQ(run.gauges.size(), 3u);
+  const double k = 2 * std::numbers::pi / 5.2, d = run.still_water_surface;  // the wave's depth (initial_fields.hpp)
+  const double theory = 2 * std::numbers::pi / std::sqrt(9.81 * k * std::tanh(k * d));
+  for (std::size_t g = 0; g < run.gauges.size(); ++g) {
+    const WaveRecord& r = run.gauges[g];
+    const double period = dominant_period(r, 0.0, r.time.back(), 1.0, 3.0);
+    EXPECT_NEAR(period, theory, 0.01 * theory) << "gauge " << g;
+    // Amplitude over each whole period; decay rate by a least-squares line through log(amplitude).
+    const double omega = 2 * std::numbers::pi / period;
+    double st = 0, sl = 0, stt = 0, stl = 0;
+    int n = 0;
+    for (double from = 0; from + period <= r.time.back() + 1e-9; from += period, ++n) {
+      const double a = std::abs(harmonic_amplitudes(r, omega, from, from + period, 1)[0]);
+      const double t = from + 0.5 * period;
+      st += t; sl += std::log(a); stt += t * t; stl += t * std::log(a);
+      if (n == 0) {
+        EXPECT_NEAR(a, 0.1, 0.05 * 0.1) << "gauge " << g << ": first period's amplitude";
+      }
+    }
+    const double slope = (n * stl - st * sl) / (n * stt - st * st);
+    const double loss = 1 - std::exp(slope * period);
+    std::printf("progressive wave, gauge %zu: period %.4f s (theory %.4f for %.4f m), amplitude loss %.2f%% per period over %d\n",
+                g, period, theory, d, 100 * loss, n);
+    EXPECT_LT(loss, 0.03) << "gauge " << g;
+  }
+}
+
+}  // namespace
+}  // namespace flotsam::validation
