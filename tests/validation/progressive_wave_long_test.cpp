@@ -3,8 +3,8 @@
 // five periods at dx 0.05 (h = 2 dx, water's viscosity) each gauge's record
 // has linear theory's period, omega^2 = g k tanh(kd), within 1%, and its
 // amplitude, the first harmonic over each period, falls by less than 3% per
-// period (measured 0.7-1.8% at dx 0.05, 0.4-1.1% at dx 0.025; at h = 1.4 dx
-// it is 9% at both: docs/waves.md, session 7). Label long: about 80 s on one core.
+// period (measured 1.0-1.6% at dx 0.05, under 1% at dx 0.025; 9% at
+// h = 1.4 dx: docs/waves.md, session 7). Label long: about 3 minutes on one core.
 #include <gtest/gtest.h>
 
 #include <cmath>
