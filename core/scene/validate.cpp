@@ -232,6 +232,10 @@ struct Checker {
       if (!(s.tank.water_depth > 0.0)) {
         fail("initial_flow.type", "a progressive wave needs still water: tank.water_depth > 0");
       }
+      if (!(s.fluid.gravity[1] < 0.0) || s.fluid.gravity[0] != 0.0) {
+        fail("initial_flow.type", "a progressive wave needs gravity straight down: fluid.gravity = [0, -g], got " +
+                                      fmt(s.fluid.gravity));
+      }
       const double a = s.initial_flow.amplitude;
       if (!(a < 0.5 * s.tank.water_depth) || s.tank.water_depth + a > s.tank.size[1]) {
         fail("initial_flow.amplitude", "amplitude " + fmt(a) + " must be under half the water depth " +

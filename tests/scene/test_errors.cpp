@@ -427,6 +427,13 @@ TEST(SceneErrors, ProgressiveWaveNeedsAPeriodicTankAndAnAmplitudeThatFits) {
     expect_at(e, 11, 13, "initial_flow.amplitude");
     EXPECT_EQ(e.message, "amplitude 0.3 must be under half the water depth 0.5 and its crest under the tank top 1");
   }
+  {
+    const CaseError e = load_error(
+        "[fluid]\nspacing = 0.05\ngravity = [0.5, -9.81]\n\n[tank]\nsize = [2.0, 1.0]\nwater_depth = 0.5\n"
+        "periodic = [\"x\"]\n\n[initial_flow]\ntype = \"progressive_wave\"\n");
+    expect_at(e, 11, 8, "initial_flow.type");
+    EXPECT_EQ(e.message, "a progressive wave needs gravity straight down: fluid.gravity = [0, -g], got [0.5, -9.81]");
+  }
 }
 
 // [reference] kind names a measure; the case must have what that measure needs.
