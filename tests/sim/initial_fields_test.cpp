@@ -52,7 +52,7 @@ TEST(InitialFields, ProgressiveWaveStartsOnLinearTheory) {
     sum_u += p.vx[i];
     max_u = std::max(max_u, std::hypot(static_cast<double>(p.vx[i]), static_cast<double>(p.vy[i])));
     // Pressure under the moving surface: never above the hydrostatic pressure
-    // of the crest's column, and positive in the water.
+    // at the floor under the crest (1% slack).
     top_pressure = std::max(top_pressure, static_cast<double>(eos.pressure(p.density[i])) / (1000 * 9.81 * (d + a)));
   }
   // Orbit speed a omega / tanh(kd) at the surface, none on average over a wavelength.
