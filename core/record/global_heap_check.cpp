@@ -38,6 +38,18 @@ unsigned length_size(std::ifstream& in) {
   return static_cast<unsigned char>(version <= 1 ? sb[14] : sb[10]);
 }
 
+// The size of offsets (O) of the superblock at the file's start; 8 if none
+unsigned offset_size(std::ifstream& in) {
+  std::array<char, 16> sb{};
+  in.seekg(0);
+  in.read(sb.data(), sb.size());
+  if (in.gcount() != static_cast<std::streamsize>(sb.size()) ||
+      std::string_view(sb.data(), 8) != std::string_view("\x89HDF\r\n\x1a\n", 8))
+    return 8;
+  const auto version = static_cast<unsigned char>(sb[8]);
+  return static_cast<unsigned char>(version <= 1 ? sb[13] : sb[9]);
+}
+
 // The collection at `offset`: where HDF5's walk of it would fail, if it would
 std::optional<std::string> check_collection(std::ifstream& in, std::uint64_t offset, std::uint64_t file_size,
                                             unsigned length) {
@@ -69,6 +81,51 @@ std::optional<std::string> check_collection(std::ifstream& in, std::uint64_t off
 }
 
 }  // namespace
+
+std::optional<std::string> bad_global_heap_id(const std::filesystem::path& path, std::uint64_t at) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::error_code ec;
+  const std::uint64_t file_size = std::filesystem::file_size(path, ec);
+  if (ec) return std::nullopt;
+  const unsigned length = length_size(in), offsets = offset_size(in);
+  if ((length != 2 && length != 4 && length != 8) || (offsets != 2 && offsets != 4 && offsets != 8))
+    return std::nullopt;
+  std::array<char, 16> id{};
+  in.clear();
+  in.seekg(static_cast<std::streamoff>(at));
+  in.read(id.data(), static_cast<std::streamsize>(4 + offsets + 4));
+  if (in.gcount() != static_cast<std::streamsize>(4 + offsets + 4)) return std::nullopt;
+  if (little_endian(id.data(), 4) == 0) return std::nullopt;  // an empty string has no heap object
+  const std::uint64_t collection = little_endian(id.data() + 4, offsets);
+  const std::uint64_t index = little_endian(id.data() + 4 + offsets, 4);
+  const std::string where = "the global heap id at byte " + std::to_string(at) + " (collection at byte " +
+                            std::to_string(collection) + ", object " + std::to_string(index) + ")";
+  std::array<char, kHeaderSize> header{};
+  if (collection <= file_size - kHeaderSize && collection < file_size) {
+    in.seekg(static_cast<std::streamoff>(collection));
+    in.read(header.data(), header.size());
+  }
+  if (in.gcount() != static_cast<std::streamsize>(header.size()) ||
+      std::string_view(header.data(), kCollectionStart.size()) != kCollectionStart)
+    return where + " points to no collection";
+  const std::uint64_t size = little_endian(header.data() + 8, length);
+  if (index == 0 || size <= kHeaderSize || size > file_size - collection) return where + " is not an object";
+  std::vector<char> c(size);
+  in.seekg(static_cast<std::streamoff>(collection));
+  in.read(c.data(), static_cast<std::streamsize>(size));
+  if (in.gcount() != static_cast<std::streamsize>(size)) return where + " is not an object";
+  // Walk the objects as damaged_global_heap does (it has checked that the walk gets through)
+  for (std::uint64_t p = kHeaderSize; p + kObjectHeaderSize <= size;) {
+    const std::uint64_t object = little_endian(c.data() + p, 2);
+    const std::uint64_t object_size = little_endian(c.data() + p + 8, length);
+    if (object == index) return std::nullopt;
+    const std::uint64_t need = object > 0 ? kObjectHeaderSize + ((object_size + 7) & ~std::uint64_t(7)) : object_size;
+    if (need == 0 || need > size - p) break;
+    p += need;
+  }
+  return where + " is not in its collection";
+}
 
 std::optional<std::string> damaged_global_heap(const std::filesystem::path& path) {
   std::ifstream scan(path, std::ios::binary), in(path, std::ios::binary);

@@ -23,4 +23,14 @@ namespace flotsam::record {
 // file once, in blocks.
 std::optional<std::string> damaged_global_heap(const std::filesystem::path& path);
 
+// A variable-length datum's global heap id, read from the raw bytes at
+// `at` (a dataset's raw data: its 4-byte length, the collection's address,
+// the object's 4-byte index): a message when the address is not a
+// collection or the collection holds no object of that index. HDF5 1.10.8
+// checks the index only with an assertion, and a release build copies
+// whatever its object table holds past the end (fuzz finding: a memcpy of
+// 2^61 bytes from a wild address). nullopt when it is sound or the bytes
+// cannot be read (the read that follows says why).
+std::optional<std::string> bad_global_heap_id(const std::filesystem::path& path, std::uint64_t at);
+
 }  // namespace flotsam::record

@@ -1,6 +1,9 @@
 #include "record/hdf5_handle.hpp"
 
 #include <fstream>
+#include <optional>
+
+#include "record/global_heap_check.hpp"
 
 namespace flotsam::record::h5 {
 
@@ -171,6 +174,12 @@ std::string read_string_dataset(hid_t parent, const std::string& name) {
     if (in && length > file_size) {
       throw RecordError("dataset '" + name + "' claims a string of " + std::to_string(length) +
                         " bytes in a file of " + std::to_string(file_size) + " (damaged file)");
+    }
+    // The heap id after the length must name an object of its collection:
+    // HDF5 reads past its object table otherwise (fuzz finding, session 7).
+    if (in) {
+      if (const std::optional<std::string> bad = bad_global_heap_id(file, offset))
+        throw RecordError("dataset '" + name + "': " + *bad + " (damaged file)");
     }
   }
   const Handle type = vlen_string_type();

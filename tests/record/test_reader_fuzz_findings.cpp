@@ -212,3 +212,16 @@ TEST(ReaderFuzzFindings, CheckpointBodyCountIsCheckedAgainstItsDatasets) {
 TEST(ReaderFuzzFindings, StringLongerThanItsFileIsRefusedBeforeItIsRead) {
   expect_refused(finding("string-longer-than-file.h5"), "claims a string of", std::chrono::seconds(10));
 }
+
+// A run.h5 whose case-text string names heap object 6150 of a collection
+// that holds a few: HDF5 1.10.8 checks the index only by assertion and its
+// release build copied 2^61 bytes from past its object table (AddressSanitizer:
+// memcpy-param-overlap in H5HG_read; fuzz_run_reader, session 7, found when
+// the CI's two fuzz targets first ran at once). The heap id is now checked
+// against its collection before HDF5 reads it.
+TEST(ReaderFuzzFindings, StringWhoseHeapIdIsNotInItsCollectionIsRefusedBeforeItIsRead) {
+  expect_refused(finding("string-heap-id-past-its-collection.h5"),
+                 "dataset 'case_resolved': the global heap id at byte 6160 (collection at byte 2048, object 6150) "
+                 "is not in its collection (damaged file)",
+                 std::chrono::seconds(10));
+}
