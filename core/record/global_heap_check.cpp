@@ -25,29 +25,20 @@ std::uint64_t little_endian(const char* p, unsigned bytes) {
   return v;
 }
 
-// The size of lengths (L) of the superblock at the file's start; 8 if none
-// is there (HDF5 then fails the open on its own)
-unsigned length_size(std::ifstream& in) {
+// The sizes of offsets (O) and of lengths (L) of the superblock at the
+// file's start; 8 and 8 if none is there (HDF5 then fails the open on its own)
+struct Sizes {
+  unsigned offsets = 8, lengths = 8;
+};
+Sizes superblock_sizes(std::ifstream& in) {
   std::array<char, 16> sb{};
   in.seekg(0);
   in.read(sb.data(), sb.size());
   if (in.gcount() != static_cast<std::streamsize>(sb.size()) ||
       std::string_view(sb.data(), 8) != std::string_view("\x89HDF\r\n\x1a\n", 8))
-    return 8;
-  const auto version = static_cast<unsigned char>(sb[8]);
-  return static_cast<unsigned char>(version <= 1 ? sb[14] : sb[10]);
-}
-
-// The size of offsets (O) of the superblock at the file's start; 8 if none
-unsigned offset_size(std::ifstream& in) {
-  std::array<char, 16> sb{};
-  in.seekg(0);
-  in.read(sb.data(), sb.size());
-  if (in.gcount() != static_cast<std::streamsize>(sb.size()) ||
-      std::string_view(sb.data(), 8) != std::string_view("\x89HDF\r\n\x1a\n", 8))
-    return 8;
-  const auto version = static_cast<unsigned char>(sb[8]);
-  return static_cast<unsigned char>(version <= 1 ? sb[13] : sb[9]);
+    return {};
+  const bool v01 = static_cast<unsigned char>(sb[8]) <= 1;
+  return {static_cast<unsigned char>(v01 ? sb[13] : sb[9]), static_cast<unsigned char>(v01 ? sb[14] : sb[10])};
 }
 
 // The collection at `offset`: where HDF5's walk of it would fail, if it would
@@ -88,7 +79,8 @@ std::optional<std::string> bad_global_heap_id(const std::filesystem::path& path,
   std::error_code ec;
   const std::uint64_t file_size = std::filesystem::file_size(path, ec);
   if (ec) return std::nullopt;
-  const unsigned length = length_size(in), offsets = offset_size(in);
+  const Sizes sizes = superblock_sizes(in);
+  const unsigned length = sizes.lengths, offsets = sizes.offsets;
   if ((length != 2 && length != 4 && length != 8) || (offsets != 2 && offsets != 4 && offsets != 8))
     return std::nullopt;
   std::array<char, 16> id{};
@@ -133,7 +125,7 @@ std::optional<std::string> damaged_global_heap(const std::filesystem::path& path
   std::error_code ec;
   const std::uint64_t file_size = std::filesystem::file_size(path, ec);
   if (ec) return std::nullopt;
-  const unsigned length = length_size(in);
+  const unsigned length = superblock_sizes(in).lengths;
   if (length != 2 && length != 4 && length != 8) return std::nullopt;  // not a layout HDF5 walks
 
   // Blocks that overlap by one pattern length less one byte, so that no
