@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "measure/energy_decay.hpp"
 #include "waves_support.hpp"
 
 namespace flotsam::validation {
@@ -26,20 +27,19 @@ TEST(ProgressiveWaveLong, KeepsItsPeriodAndItsHeightRoundThePeriodicFlume) {
     const WaveRecord& r = run.gauges[g];
     const double period = dominant_period(r, 0.0, r.time.back(), 1.0, 3.0);
     EXPECT_NEAR(period, theory, 0.01 * theory) << "gauge " << g;
-    // Amplitude over each whole period; decay rate by a least-squares line through log(amplitude).
+    // Amplitude over each whole period; its decay rate by the least-squares
+    // line through log(amplitude) (DecayRateFit, as for an energy).
     const double omega = 2 * std::numbers::pi / period;
-    double st = 0, sl = 0, stt = 0, stl = 0;
-    int n = 0;
-    for (double from = 0; from + period <= r.time.back() + 1e-9; from += period, ++n) {
+    DecayRateFit fit;
+    for (double from = 0; from + period <= r.time.back() + 1e-9; from += period) {
       const double a = std::abs(harmonic_amplitudes(r, omega, from, from + period, 1)[0]);
-      const double t = from + 0.5 * period;
-      st += t; sl += std::log(a); stt += t * t; stl += t * std::log(a);
-      if (n == 0) {
+      if (fit.samples() == 0) {
         EXPECT_NEAR(a, 0.1, 0.05 * 0.1) << "gauge " << g << ": first period's amplitude";
       }
+      fit.add(from + 0.5 * period, a);
     }
-    const double slope = (n * stl - st * sl) / (n * stt - st * st);
-    const double loss = 1 - std::exp(slope * period);
+    const double loss = 1 - std::exp(-fit.rate() * period);
+    const int n = static_cast<int>(fit.samples());
     std::printf("progressive wave, gauge %zu: period %.4f s (theory %.4f for %.4f m), amplitude loss %.2f%% per period over %d\n",
                 g, period, theory, d, 100 * loss, n);
     EXPECT_LT(loss, 0.03) << "gauge " << g;
