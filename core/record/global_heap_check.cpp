@@ -41,21 +41,32 @@ Sizes superblock_sizes(std::ifstream& in) {
   return {static_cast<unsigned char>(v01 ? sb[13] : sb[9]), static_cast<unsigned char>(v01 ? sb[14] : sb[10])};
 }
 
-// The collection at `offset`: where HDF5's walk of it would fail, if it would
-std::optional<std::string> check_collection(std::ifstream& in, std::uint64_t offset, std::uint64_t file_size,
-                                            unsigned length) {
+// The bytes of the collection at `offset` (its header's size, which must fit
+// in the file), when they are there to read
+std::optional<std::vector<char>> read_collection(std::ifstream& in, std::uint64_t offset, std::uint64_t file_size,
+                                                 unsigned length) {
   std::array<char, kHeaderSize> header{};
   in.clear();
   in.seekg(static_cast<std::streamoff>(offset));
   in.read(header.data(), header.size());
   if (in.gcount() != static_cast<std::streamsize>(header.size())) return std::nullopt;
   const std::uint64_t size = little_endian(header.data() + 8, length);
-  // Past the end of the file: HDF5 cannot load it and says so
   if (size <= kHeaderSize || size > file_size - offset) return std::nullopt;
   std::vector<char> c(size);
   in.seekg(static_cast<std::streamoff>(offset));
   in.read(c.data(), static_cast<std::streamsize>(size));
   if (in.gcount() != static_cast<std::streamsize>(size)) return std::nullopt;
+  return c;
+}
+
+// The collection at `offset`: where HDF5's walk of it would fail, if it would
+std::optional<std::string> check_collection(std::ifstream& in, std::uint64_t offset, std::uint64_t file_size,
+                                            unsigned length) {
+  // Past the end of the file (or not there): HDF5 cannot load it and says so
+  const std::optional<std::vector<char>> bytes = read_collection(in, offset, file_size, length);
+  if (!bytes) return std::nullopt;
+  const std::vector<char>& c = *bytes;
+  const std::uint64_t size = c.size();
   std::uint64_t p = kHeaderSize;
   while (p < size) {
     if (p + kObjectHeaderSize > size) break;  // a tail too small for an object: free space
@@ -93,20 +104,13 @@ std::optional<std::string> bad_global_heap_id(const std::filesystem::path& path,
   const std::uint64_t index = little_endian(id.data() + 4 + offsets, 4);
   const std::string where = "the global heap id at byte " + std::to_string(at) + " (collection at byte " +
                             std::to_string(collection) + ", object " + std::to_string(index) + ")";
-  std::array<char, kHeaderSize> header{};
-  if (collection <= file_size - kHeaderSize && collection < file_size) {
-    in.seekg(static_cast<std::streamoff>(collection));
-    in.read(header.data(), header.size());
-  }
-  if (in.gcount() != static_cast<std::streamsize>(header.size()) ||
-      std::string_view(header.data(), kCollectionStart.size()) != kCollectionStart)
+  const std::optional<std::vector<char>> bytes =
+      collection < file_size ? read_collection(in, collection, file_size, length) : std::nullopt;
+  if (!bytes || std::string_view(bytes->data(), kCollectionStart.size()) != kCollectionStart)
     return where + " points to no collection";
-  const std::uint64_t size = little_endian(header.data() + 8, length);
-  if (index == 0 || size <= kHeaderSize || size > file_size - collection) return where + " is not an object";
-  std::vector<char> c(size);
-  in.seekg(static_cast<std::streamoff>(collection));
-  in.read(c.data(), static_cast<std::streamsize>(size));
-  if (in.gcount() != static_cast<std::streamsize>(size)) return where + " is not an object";
+  if (index == 0) return where + " is not an object";
+  const std::vector<char>& c = *bytes;
+  const std::uint64_t size = c.size();
   // Walk the objects as damaged_global_heap does (it has checked that the walk gets through)
   for (std::uint64_t p = kHeaderSize; p + kObjectHeaderSize <= size;) {
     const std::uint64_t object = little_endian(c.data() + p, 2);
