@@ -14,6 +14,7 @@ constexpr std::string_view viscosity_names[] = {"artificial", "laminar_sps"};
 constexpr std::string_view diffusion_names[] = {"fourtakas", "molteni", "none"};
 constexpr std::string_view integrator_names[] = {"symplectic", "verlet"};
 constexpr std::string_view shifting_names[] = {"none", "fickian", "sun_2017"};
+constexpr std::string_view wall_names[] = {"dynamic", "adami_2012"};
 constexpr std::string_view initial_flow_names[] = {"none", "taylor_green", "progressive_wave"};
 constexpr std::string_view shape_names[] = {"wedge", "cylinder", "box", "polygon"};
 constexpr std::string_view motion_names[] = {"free", "prescribed", "fixed"};
@@ -88,6 +89,10 @@ std::span<const Param<FluidSettings>> fluid_parameters() {
       param<&F::shifting, &S::coefficient>(
           {.key = "shifting.coefficient", .description = "shifting coefficient A",
            .range = non_negative(), .applies_to = only(ShiftingModel::fickian)}),
+      param<&F::walls>({.key = "walls",
+                        .description = "pressure of the fixed walls: dynamic (by continuity) or adami_2012 "
+                                       "(extrapolated from the water)",
+                        .choices = wall_names}),
       param<&F::integrator>({.key = "integrator", .description = "time integrator",
                              .choices = integrator_names}),
       param<&F::verlet_euler_interval>(

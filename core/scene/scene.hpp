@@ -18,6 +18,7 @@ enum class ViscosityModel { artificial, laminar_sps };
 enum class DiffusionModel { fourtakas, molteni, none };
 enum class IntegratorType { symplectic, verlet };
 enum class ShiftingModel { none, fickian, sun_2017 };
+enum class WallModel { dynamic, adami_2012 };
 enum class InitialFlowType { none, taylor_green, progressive_wave };
 enum class ShapeType { wedge, cylinder, box, polygon };
 enum class MotionType { free, prescribed, fixed };
@@ -69,6 +70,13 @@ struct FluidSettings {
   ViscositySettings viscosity;
   DensityDiffusionSettings density_diffusion;
   ShiftingSettings shifting;
+  // Pressure of the fixed walls' particles (tank, beach): integrated by
+  // continuity like the water's (dynamic boundary particles, Crespo et al.
+  // 2007), or extrapolated from the water each step (Adami et al. 2012, as
+  // the bodies' always are). Dynamic walls keep their density at or above the
+  // rest density, so a wall that the water (or a paddle's foot) leaves and
+  // covers again, cycle after cycle, ratchets its pressure up.
+  WallModel walls = WallModel::dynamic;
   IntegratorType integrator = IntegratorType::symplectic;
   int verlet_euler_interval = 40;  // Verlet: an Euler step every N steps
   double cfl = 0.2;            // Courant number of the variable time step, -

@@ -51,6 +51,7 @@ Compiled compile(const Scene& scene) {
   m.kinematic_viscosity = m.viscosity == ViscosityModel::laminar_sps ? scene.fluid.viscosity.nu : 0.0;
   m.diffusion = scene.fluid.density_diffusion.model;
   m.diffusion_delta = m.diffusion == DiffusionModel::none ? 0.0 : scene.fluid.density_diffusion.delta;
+  m.walls = scene.fluid.walls;
   m.integrator = scene.fluid.integrator;
   m.verlet_euler_interval = scene.fluid.verlet_euler_interval;
   m.cfl = scene.fluid.cfl;

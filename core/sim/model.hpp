@@ -49,6 +49,7 @@ struct Model {
   double kinematic_viscosity = 0.0;  // nu, m^2/s (laminar_sps)
   DiffusionModel diffusion = DiffusionModel::fourtakas;
   double diffusion_delta = 0.1;    // -
+  WallModel walls = WallModel::dynamic;  // fixed walls' pressure (scene.hpp)
   IntegratorType integrator = IntegratorType::symplectic;
   int verlet_euler_interval = 40;
   double cfl = 0.2;

@@ -44,10 +44,12 @@ void sort_particles(State& s) {
   }
 }
 
-// Stage fluid_forces: pressure from density (bodies: extrapolated from the
-// fluid, with their particles' acceleration at `time`), then the interaction.
+// Stage fluid_forces: pressure from density (bodies, and walls when the case
+// asks: extrapolated from the fluid, bodies with their particles'
+// acceleration at `time`), then the interaction.
 void fluid_forces(const Model& m, State& s, double time) {
   update_pressure(m.fluid, s.particles);
+  if (m.walls == WallModel::adami_2012) adami_2012_boundary_pressure(m.fluid, s.grid, ParticleKind::wall, s.particles);
   if (kOptionalStages && !m.bodies.empty()) {
     // Each body's acceleration once (a law's takes two evaluations of it), then per particle
     s.body_acceleration.resize(m.bodies.size());

@@ -3,10 +3,12 @@
 //   p_w = (sum_f p_f W_wf + (g - a_w) . sum_f rho_f r_wf W_wf) / sum_f W_wf,   r_wf = r_w - r_f,
 // the fluid's pressure carried to the boundary particle through the pressure
 // gradient the wall's acceleration a_w needs (rho (g - a_w) at the wall).
-// Used for rigid-body particles: unlike
-// densities integrated by continuity (dynamic boundary particles), the
-// pressure follows the water as a body rises out of it, so a floating body
-// carries exactly the weight of the water it displaces.
+// Used for rigid-body particles, and for the fixed walls with
+// fluid.walls = "adami_2012": unlike densities integrated by continuity
+// (dynamic boundary particles), the pressure follows the water as a body
+// rises out of it, so a floating body carries exactly the weight of the
+// water it displaces, and the floor a piston's foot slides over keeps the
+// pressure of the water above it.
 #pragma once
 
 #include <array>

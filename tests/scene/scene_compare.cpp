@@ -46,6 +46,7 @@ std::vector<std::string> scene_differences(const Scene& a, const Scene& b) {
   d.field("fluid.viscosity.nu", fa.viscosity.nu, fb.viscosity.nu);
   d.field("fluid.density_diffusion.model", fa.density_diffusion.model, fb.density_diffusion.model);
   d.field("fluid.density_diffusion.delta", fa.density_diffusion.delta, fb.density_diffusion.delta);
+  d.field("fluid.walls", fa.walls, fb.walls);
   d.field("fluid.integrator", fa.integrator, fb.integrator);
   d.field("fluid.verlet_euler_interval", fa.verlet_euler_interval, fb.verlet_euler_interval);
   d.field("fluid.cfl", fa.cfl, fb.cfl);

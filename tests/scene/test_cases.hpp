@@ -35,6 +35,7 @@ smoothing = 1.5
 sound_speed = 40
 viscosity = { model = "laminar_sps", nu = 2.0e-6 }
 density_diffusion = { model = "molteni", delta = 0.2 }
+walls = "adami_2012"
 integrator = "verlet"
 verlet_euler_interval = 25
 cfl = 0.3

@@ -40,6 +40,7 @@ TEST(SceneDefaults, DesignDefaults) {
   EXPECT_DOUBLE_EQ(s.fluid.viscosity.alpha, 0.01);
   EXPECT_EQ(s.fluid.density_diffusion.model, DiffusionModel::fourtakas);
   EXPECT_DOUBLE_EQ(s.fluid.density_diffusion.delta, 0.1);
+  EXPECT_EQ(s.fluid.walls, WallModel::dynamic);
   EXPECT_EQ(s.fluid.integrator, IntegratorType::symplectic);
   EXPECT_EQ(s.fluid.verlet_euler_interval, 40);
   EXPECT_DOUBLE_EQ(s.fluid.cfl, 0.2);

@@ -29,6 +29,7 @@ TEST(SceneParse, EveryKeyReachesItsField) {
   EXPECT_EQ(s.fluid.viscosity.nu, 2.0e-6);
   EXPECT_EQ(s.fluid.density_diffusion.model, DiffusionModel::molteni);
   EXPECT_EQ(s.fluid.density_diffusion.delta, 0.2);
+  EXPECT_EQ(s.fluid.walls, WallModel::adami_2012);
   EXPECT_EQ(s.fluid.integrator, IntegratorType::verlet);
   EXPECT_EQ(s.fluid.verlet_euler_interval, 25);
   EXPECT_EQ(s.fluid.cfl, 0.3);
@@ -62,7 +63,7 @@ TEST(SceneParse, EveryKeyReachesItsField) {
   EXPECT_EQ(w.dofs, (std::array<bool, 3>{false, true, false}));
   EXPECT_EQ(w.centre_of_mass, (Vec2d{0.0, 0.1}));
   EXPECT_EQ(w.moment_of_inertia, 3.5);
-  EXPECT_EQ(w.source_location, "every.toml:33:1");
+  EXPECT_EQ(w.source_location, "every.toml:34:1");
 
   EXPECT_EQ(s.bodies[1].shape.type, ShapeType::box);
   EXPECT_EQ(s.bodies[1].shape.size, (Vec2d{0.3, 0.2}));
@@ -83,7 +84,7 @@ TEST(SceneParse, EveryKeyReachesItsField) {
   EXPECT_EQ(m.slack, 0.05);
   EXPECT_EQ(m.stiffness, 1.5e4);
   EXPECT_EQ(m.damping, 10.0);
-  EXPECT_EQ(m.source_location, "every.toml:66:1");
+  EXPECT_EQ(m.source_location, "every.toml:67:1");
 
   ASSERT_EQ(s.paddles.size(), 1u);
   const PaddleSpec& p = s.paddles[0];
@@ -109,7 +110,7 @@ TEST(SceneParse, EveryKeyReachesItsField) {
   ASSERT_EQ(s.probes.size(), 1u);
   EXPECT_EQ(s.probes[0].name, "p1");
   EXPECT_EQ(s.probes[0].position, (Vec2d{1.0, 0.5}));
-  EXPECT_EQ(s.probes[0].source_location, "every.toml:95:1");
+  EXPECT_EQ(s.probes[0].source_location, "every.toml:96:1");
 
   ASSERT_TRUE(s.reference.has_value());
   EXPECT_EQ(s.reference->kind, ReferenceKind::hydrostatic_pressure);
@@ -232,7 +233,7 @@ TEST(SceneParse, LoadsFromFile) {
   EXPECT_EQ(s.source_path, path.string());
   EXPECT_EQ(s.source_text, test::every_key_case);  // the file as read, not as overridden
   EXPECT_EQ(s.case_settings.end_time, 1.5);
-  EXPECT_EQ(s.bodies[0].source_location, path.string() + ":33:1");
+  EXPECT_EQ(s.bodies[0].source_location, path.string() + ":34:1");
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 // step(): time-step control, removal of escaped particles, divergence detection.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "sim/simulation.hpp"
 #include "test_scenes.hpp"
@@ -59,6 +61,56 @@ TEST(Step, DensityOutOfBandIsReported) {
   const StepResult r = check_state(c.model, c.state);
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.reason.find("density"), std::string::npos) << r.reason;
+}
+
+// A piston sliding on the floor, 4 strokes: the floor particles under and in
+// front of its foot are covered and uncovered by the water each stroke.
+// Highest pressure (Pa) on the floor's top row within reach of the stroke, after 4 s.
+double highest_floor_pressure_under_a_piston(WallModel walls) {
+  Scene s;
+  s.fluid.spacing = 0.04;
+  s.fluid.smoothing = 2.0;
+  s.fluid.walls = walls;
+  s.tank.size = {2.0, 0.8};
+  s.tank.water_depth = 0.4;
+  PaddleSpec piston;
+  piston.x = 0.2;
+  piston.wave_height = 0.06;
+  piston.period = 1.0;
+  piston.ramp = 0.5;
+  s.paddles.push_back(piston);
+  Compiled c = compile(s);
+  while (c.state.time < 4.0) {
+    const StepResult r = step(c.model, c.state, 4.0);
+    if (!r.ok) {
+      ADD_FAILURE() << r.reason;
+      return 0.0;
+    }
+  }
+  const ParticleArrays& p = c.state.particles;
+  double highest = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != ParticleKind::wall || std::abs(p.y[i] + 0.5 * s.fluid.spacing) > 1e-6) continue;
+    if (p.x[i] > 0.0 && p.x[i] < 0.6) highest = std::max(highest, static_cast<double>(p.pressure[i]));
+  }
+  return highest;
+}
+
+// fluid.walls = "adami_2012": the floor under the piston keeps about the
+// hydrostatic pressure of the water over it (3.9 kPa). Dynamic walls, whose
+// density is kept at or above the rest density, ratchet it up there (to about
+// twice hydrostatic after these 4 strokes; 60-90 kPa against 10 kPa in the
+// flume): that made the flume's waves 5-6% low (docs/waves.md, session 8).
+TEST(Step, AdamiWallsKeepTheFloorUnderAPistonHydrostatic) {
+  const double hydrostatic = 1000.0 * 9.81 * 0.4;
+  const double adami = highest_floor_pressure_under_a_piston(WallModel::adami_2012);
+  EXPECT_LT(adami, 1.3 * hydrostatic);
+  EXPECT_GT(adami, 0.8 * hydrostatic);
+  const double dynamic = highest_floor_pressure_under_a_piston(WallModel::dynamic);
+  std::printf("floor under the piston: highest %.0f Pa (adami_2012), %.0f Pa (dynamic); hydrostatic %.0f Pa\n",
+              adami, dynamic, hydrostatic);
+  EXPECT_GT(dynamic, 1.5 * hydrostatic) << "dynamic walls no longer ratchet under the piston: "
+                                           "docs/waves.md and the wave cases' comments say they do";
 }
 
 TEST(Step, SnapshotIsOrderedById) {

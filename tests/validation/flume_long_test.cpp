@@ -2,9 +2,9 @@
 // depth, 8 over the wave height) against the criteria: height at g1
 // within 5% of 0.2 m after the ramp, period within 1%, reflection below 10%.
 // Label long: about 8 times the CI run's cost (25 minutes on one core).
-// Session 7 (h = 2 dx): H = 0.1895 m (-5.2%) at g1, which fails the 5%; the
-// flume has converged (dx 0.05, 0.04, 0.025 alike) and the paddle makes its
-// wave about 3% low (docs/waves.md).
+// Session 7 (h = 2 dx, dynamic walls): H = 0.1895 m (-5.2%) at g1, which
+// failed the 5%. Session 8 (walls extrapolated from the water, as the case now
+// has): see docs/waves.md.
 #include <gtest/gtest.h>
 
 #include "waves_support.hpp"
