@@ -7,7 +7,7 @@
 //
 // In CI (label validation) at dx 0.05 (20 particles over the depth, 4 over
 // the wave height), h = 2 dx, water's viscosity, walls extrapolated from the
-// water (fluid.walls = "adami_2012"): H at g1 is 0.194 m (-3.0%). Over
+// water (fluid.walls = "adami_2012"): H at g1 is 0.194 m (-3.1%). Over
 // dynamic walls it was 0.188 m (-5.8%): the floor under the piston's foot,
 // covered and uncovered every stroke, ratcheted its pressure up (to 60-90 kPa
 // against 10 kPa hydrostatic) and the water at the foot lagged the paddle
