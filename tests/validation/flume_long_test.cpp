@@ -4,7 +4,8 @@
 // Label long: about 8 times the CI run's cost (25 minutes on one core).
 // Session 7 (h = 2 dx, dynamic walls): H = 0.1895 m (-5.2%) at g1, which
 // failed the 5%. Session 8 (walls extrapolated from the water, as the case now
-// has): see docs/waves.md.
+// has): H = 0.1930 m (-3.5%), T = 2.0026 s (+0.13%), K_R 0.014; passed
+// (docs/waves.md).
 #include <gtest/gtest.h>
 
 #include "waves_support.hpp"
