@@ -31,27 +31,32 @@ TARGETS=("$@")
 export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}fast_unwind_on_malloc=0:allocator_may_return_null=1"
 export LSAN_OPTIONS="${LSAN_OPTIONS:+$LSAN_OPTIONS:}suppressions=$ROOT/tests/fuzz/lsan.supp:print_suppressions=0"
 
+# Each target's executable, seed corpus and work folder.
+exe_of() { echo "$BUILD/tests/fuzz/$1"; }
+seeds_of() { echo "$ROOT/tests/fuzz/corpus/$1"; }
+work_of() { echo "$BUILD/fuzz/$1"; }
+
 # The targets run at the same time (one core each; CI has two), then report.
 for t in "${TARGETS[@]}"; do
-  exe="$BUILD/tests/fuzz/$t"
-  seeds="$ROOT/tests/fuzz/corpus/$t"
+  exe="$(exe_of "$t")"
+  seeds="$(seeds_of "$t")"
   [[ -x "$exe" ]] || { echo "fuzz: $exe not built (cmake --build --preset fuzz)" >&2; exit 1; }
   [[ -d "$seeds" ]] || { echo "fuzz: no seed corpus $seeds" >&2; exit 1; }
 done
 declare -A PIDS=()
 for t in "${TARGETS[@]}"; do
-  work="$BUILD/fuzz/$t"
+  work="$(work_of "$t")"
   mkdir -p "$work/corpus"
-  "$BUILD/tests/fuzz/$t" -seed=1 -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 \
-    -print_final_stats=1 -artifact_prefix="$work/" "$work/corpus" "$ROOT/tests/fuzz/corpus/$t" \
+  "$(exe_of "$t")" -seed=1 -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 \
+    -print_final_stats=1 -artifact_prefix="$work/" "$work/corpus" "$(seeds_of "$t")" \
     >"$work/fuzz.log" 2>&1 &
   PIDS[$t]=$!
 done
 
 status=0
 for t in "${TARGETS[@]}"; do
-  work="$BUILD/fuzz/$t"
-  seeds="$ROOT/tests/fuzz/corpus/$t"
+  work="$(work_of "$t")"
+  seeds="$(seeds_of "$t")"
   log="$work/fuzz.log"
   rc=0
   wait "${PIDS[$t]}" || rc=$?

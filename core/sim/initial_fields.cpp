@@ -74,34 +74,34 @@ void set_taylor_green(const Scene& scene, const TaitEos& eos, ParticleArrays& p)
   }
 }
 
-double set_progressive_wave(const Scene& scene, double still_water_surface, const TaitEos& eos,
-                            ParticleArrays& p) {
+void set_progressive_wave(const Scene& scene, double still_water_surface, const TaitEos& eos,
+                          ParticleArrays& p) {
   const double a = scene.initial_flow.amplitude, d = still_water_surface;
   const double L = scene.tank.size[0], k = 2.0 * std::numbers::pi / L;
   const double g = -scene.fluid.gravity[1];
   const double omega = std::sqrt(g * k * std::tanh(k * d));
   const double rho0 = eos.rest_density;
+  const double orbit = a / std::sinh(k * d), head = rho0 * g * a / std::cosh(k * d);  // m, Pa
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] == ParticleKind::body) continue;
     const double x0 = p.x[i], y0 = p.y[i];
     const double c = std::cosh(k * y0), s = std::sinh(k * y0);  // k (z0 + d) = k y0
-    const double dynamic = rho0 * g * a * c / std::cosh(k * d) * std::cos(k * x0);
+    const double dynamic = head * c * std::cos(k * x0);
     double pressure = static_cast<double>(eos.pressure(p.density[i])) + dynamic;
     if (p.kind[i] == ParticleKind::fluid) {
-      const double xi = -a * c / std::sinh(k * d) * std::sin(k * x0);
-      const double zeta = a * s / std::sinh(k * d) * std::cos(k * x0);
+      const double xi = -orbit * c * std::sin(k * x0);
+      const double zeta = orbit * s * std::cos(k * x0);
       double x = x0 + xi;
       if (x < 0) x += L;
       else if (x >= L) x -= L;
       p.x[i] = static_cast<Real>(x);
       p.y[i] = static_cast<Real>(y0 + zeta);
-      p.vx[i] = static_cast<Real>(a * omega * c / std::sinh(k * d) * std::cos(k * x0));
-      p.vy[i] = static_cast<Real>(a * omega * s / std::sinh(k * d) * std::sin(k * x0));
+      p.vx[i] = static_cast<Real>(omega * orbit * c * std::cos(k * x0));
+      p.vy[i] = static_cast<Real>(omega * orbit * s * std::sin(k * x0));
       pressure -= rho0 * g * zeta;
     }
     p.density[i] = eos.density(static_cast<Real>(pressure));
   }
-  return 2.0 * std::numbers::pi / omega;
 }
 
 }  // namespace flotsam

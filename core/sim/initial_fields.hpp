@@ -30,8 +30,7 @@ void set_taylor_green(const Scene& scene, const TaitEos& eos, ParticleArrays& p)
 // v = a omega sinh(..)/sinh(kd) sin(k x0), and adds to its hydrostatic
 // pressure -rho0 g zeta + rho0 g a cosh(k(z0 + d)) / cosh(kd) cos(k x0) (zero
 // at the displaced surface). Wall particles take the dynamic part only.
-// Returns the wave period 2 pi / omega.
-double set_progressive_wave(const Scene& scene, double still_water_surface, const TaitEos& eos,
+void set_progressive_wave(const Scene& scene, double still_water_surface, const TaitEos& eos,
                             ParticleArrays& p);
 
 }  // namespace flotsam
