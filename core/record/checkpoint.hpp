@@ -21,9 +21,9 @@ namespace flotsam::record {
 
 // Fields of each struct as this file knows them (written + scratch).
 inline constexpr std::size_t kStateFields = 15;           // particles rates bodies paddles memory time dt step removed | grid order scratch_real scratch_kind scratch_id body_acceleration
-inline constexpr std::size_t kParticleArraysFields = 8;   // x y vx vy density pressure kind id
-inline constexpr std::size_t kIntegratorMemoryFields = 5; // x y vx vy density
-inline constexpr std::size_t kFluidRatesFields = 16;      // ax ay density_rate txx txy tyy shift_x shift_y max_acceleration max_viscous_rate | pressure_term volume fluid_weight blocks sps_over_density pair_copies
+inline constexpr std::size_t kParticleArraysFields = 11;  // dimension (from the scene) x y z vx vy vz density pressure kind id
+inline constexpr std::size_t kIntegratorMemoryFields = 7; // x y z vx vy vz density
+inline constexpr std::size_t kFluidRatesFields = 21;      // ax ay az density_rate txx txy tyy txz tyz tzz shift_x shift_y shift_z max_acceleration max_viscous_rate | pressure_term volume fluid_weight blocks sps_over_density pair_copies
 inline constexpr std::size_t kBodyStateFields = 14;       // every one (21 doubles)
 inline constexpr std::size_t kPaddleDriveFields = 12;     // every one (12 doubles)
 
@@ -57,6 +57,23 @@ void for_each_particle_array(S& s, F&& f) {
   f("rates/shift_y", s.rates.shift_y);
 }
 inline constexpr std::size_t kParticleArrays = 19;
+
+// The arrays only a 3D state has (empty in 2D), in their own datasets and
+// "lengths_3d", written only for 3D runs: a 2D checkpoint is laid out as
+// before 3D existed, and reads back the same.
+template <class S, class F>
+void for_each_particle_array_3d(S& s, F&& f) {
+  f("particles/z", s.particles.z);
+  f("particles/vz", s.particles.vz);
+  f("memory/z", s.memory.z);
+  f("memory/vz", s.memory.vz);
+  f("rates/az", s.rates.az);
+  f("rates/txz", s.rates.txz);
+  f("rates/tyz", s.rates.tyz);
+  f("rates/tzz", s.rates.tzz);
+  f("rates/shift_z", s.rates.shift_z);
+}
+inline constexpr std::size_t kParticleArrays3d = 9;
 
 // A body's state as doubles, in the order of kBodyValueNames.
 inline constexpr std::size_t kBodyValues = 21;
@@ -101,6 +118,8 @@ inline void restore(State& state, Checkpoint&& c) {
   std::vector<std::vector<Real>*> to, from;
   for_each_particle_array(state, [&](const char*, std::vector<Real>& a) { to.push_back(&a); });
   for_each_particle_array(c.state, [&](const char*, std::vector<Real>& a) { from.push_back(&a); });
+  for_each_particle_array_3d(state, [&](const char*, std::vector<Real>& a) { to.push_back(&a); });
+  for_each_particle_array_3d(c.state, [&](const char*, std::vector<Real>& a) { from.push_back(&a); });
   for (std::size_t k = 0; k < to.size(); ++k) to[k]->swap(*from[k]);
   state.particles.kind = std::move(c.state.particles.kind);
   state.particles.id = std::move(c.state.particles.id);

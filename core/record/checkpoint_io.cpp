@@ -62,7 +62,8 @@ int newest_slot(hid_t file) {
 
 }  // namespace
 
-void create_checkpoint_slots(hid_t file, std::size_t particles, std::size_t bodies, std::size_t paddles) {
+void create_checkpoint_slots(hid_t file, std::size_t particles, std::size_t bodies, std::size_t paddles,
+                             int dimension) {
   const Handle root = h5::group_create(file, "checkpoint");
   h5::write_attr(root.get(), "particles", static_cast<long long>(particles));
   h5::write_attr(root.get(), "bodies", static_cast<long long>(bodies));
@@ -86,6 +87,12 @@ void create_checkpoint_slots(hid_t file, std::size_t particles, std::size_t bodi
     for_each_particle_array(names, [&](const char* path, const std::vector<Real>&) {
       create_fixed(s, path, H5T_NATIVE_DOUBLE, n);
     });
+    if (dimension == 3) {
+      create_fixed(s, "lengths_3d", H5T_NATIVE_LLONG, kParticleArrays3d);
+      for_each_particle_array_3d(names, [&](const char* path, const std::vector<Real>&) {
+        create_fixed(s, path, H5T_NATIVE_DOUBLE, n);
+      });
+    }
     create_fixed(s, "rates/max_acceleration", H5T_NATIVE_DOUBLE, 1);
     create_fixed(s, "rates/max_viscous_rate", H5T_NATIVE_DOUBLE, 1);
     create_fixed(s, "bodies", H5T_NATIVE_DOUBLE, bodies * kBodyValues);
@@ -123,6 +130,15 @@ void write_checkpoint(hid_t file, const State& state, std::size_t frames, const 
     h5::write_prefix(s, path, H5T_NATIVE_DOUBLE, a.data(), a.size());
   });
   h5::write_prefix(s, "lengths", H5T_NATIVE_LLONG, lengths.data(), lengths.size());
+  if (p.dimension == 3) {
+    if (!h5::exists(s, "lengths_3d")) throw RecordError("the file's checkpoint slots were made for a 2D run");
+    std::vector<long long> lengths_3d;
+    for_each_particle_array_3d(state, [&](const char* path, const std::vector<Real>& a) {
+      lengths_3d.push_back(static_cast<long long>(a.size()));
+      h5::write_prefix(s, path, H5T_NATIVE_DOUBLE, a.data(), a.size());
+    });
+    h5::write_prefix(s, "lengths_3d", H5T_NATIVE_LLONG, lengths_3d.data(), lengths_3d.size());
+  }
   write_one(s, "rates/max_acceleration", H5T_NATIVE_DOUBLE, static_cast<double>(state.rates.max_acceleration));
   write_one(s, "rates/max_viscous_rate", H5T_NATIVE_DOUBLE, static_cast<double>(state.rates.max_viscous_rate));
   std::vector<double> bodies;
@@ -177,17 +193,29 @@ std::optional<Checkpoint> read_checkpoint(hid_t file) {
   st.particles.id.resize(n);
   h5::read_prefix(s, "particles/kind", H5T_NATIVE_UINT8, st.particles.kind.data(), n);
   h5::read_prefix(s, "particles/id", H5T_NATIVE_UINT32, st.particles.id.data(), n);
-  std::vector<long long> lengths(kParticleArrays);
-  h5::read_prefix(s, "lengths", H5T_NATIVE_LLONG, lengths.data(), lengths.size());
-  std::size_t k = 0;
-  for_each_particle_array(st, [&](const char* path, std::vector<Real>& a) {
-    const long long len = lengths[k++];
-    if (len < 0 || static_cast<std::size_t>(len) > particles ||
-        static_cast<hsize_t>(len) > fixed_rows(s, path, sizeof(double), file_size))
-      throw RecordError(std::string("the checkpoint's length of ") + path + " is impossible");
-    a.resize(static_cast<std::size_t>(len));
-    h5::read_prefix(s, path, H5T_NATIVE_DOUBLE, a.data(), a.size());
-  });
+  // Each array's length from its lengths dataset, checked against the file, then its values.
+  const auto read_arrays = [&](const char* lengths_name, std::size_t count, auto&& for_each) {
+    std::vector<long long> lengths(count);
+    h5::read_prefix(s, lengths_name, H5T_NATIVE_LLONG, lengths.data(), lengths.size());
+    std::size_t k = 0;
+    for_each(st, [&](const char* path, std::vector<Real>& a) {
+      const long long len = lengths[k++];
+      if (len < 0 || static_cast<std::size_t>(len) > particles ||
+          static_cast<hsize_t>(len) > fixed_rows(s, path, sizeof(double), file_size))
+        throw RecordError(std::string("the checkpoint's length of ") + path + " is impossible");
+      a.resize(static_cast<std::size_t>(len));
+      h5::read_prefix(s, path, H5T_NATIVE_DOUBLE, a.data(), a.size());
+    });
+  };
+  read_arrays("lengths", kParticleArrays,
+              [](State& state, auto&& f) { for_each_particle_array(state, f); });
+  if (h5::exists(s, "lengths_3d")) {
+    st.particles.dimension = 3;
+    read_arrays("lengths_3d", kParticleArrays3d,
+                [](State& state, auto&& f) { for_each_particle_array_3d(state, f); });
+    for (const auto* a : {&st.particles.z, &st.particles.vz})
+      if (a->size() != n) throw RecordError("the checkpoint's particle arrays differ in length");
+  }
   for (const auto* a : {&st.particles.x, &st.particles.y, &st.particles.vx, &st.particles.vy,
                         &st.particles.density, &st.particles.pressure})
     if (a->size() != n) throw RecordError("the checkpoint's particle arrays differ in length");

@@ -44,7 +44,7 @@ Compiled compile(const Scene& scene) {
   m.particle_mass = m.rest_density * lattice.area();  // walls too: one mass for all particles
   m.smoothing_length = scene.fluid.smoothing * m.spacing;
   m.support_radius = 2.0 * m.smoothing_length;
-  m.gravity = scene.fluid.gravity;
+  m.gravity = {scene.fluid.gravity[0], scene.fluid.gravity[1], 0.0};
   m.kernel = scene.fluid.kernel;
   m.viscosity = scene.fluid.viscosity.model;
   m.artificial_alpha = scene.fluid.viscosity.alpha;
@@ -99,7 +99,7 @@ Compiled compile(const Scene& scene) {
 
   // Rigid bodies: contact springs as stiff as the water (K = B, Pa = N/m per m per pair).
   m.body_constants = BodyConstants{static_cast<Real>(m.particle_mass), static_cast<Real>(m.spacing),
-                                   static_cast<Real>(m.eos_stiffness), m.gravity};
+                                   static_cast<Real>(m.eos_stiffness), {m.gravity[0], m.gravity[1]}};
   m.body_contact = !m.bodies.empty();
 
   // Divergence bounds: density within 30% of rest (as DualSPHysics' RhopOut), speed below c0.
@@ -122,7 +122,9 @@ Compiled compile(const Scene& scene) {
                             static_cast<Real>(m.eos_gamma), static_cast<Real>(m.background_pressure),
                             static_cast<Real>(m.artificial_alpha),
                             static_cast<Real>(m.kinematic_viscosity), static_cast<Real>(m.diffusion_delta),
-                            {static_cast<Real>(m.gravity[0]), static_cast<Real>(m.gravity[1])}};
+                            {static_cast<Real>(m.gravity[0]), static_cast<Real>(m.gravity[1]),
+                             static_cast<Real>(m.gravity[2])},
+                            m.dimension};
 
   // Initial density (hydrostatic) and analytic initial flows.
   const TaitEos eos{static_cast<Real>(m.rest_density), static_cast<Real>(m.eos_stiffness),
@@ -143,9 +145,13 @@ Compiled compile(const Scene& scene) {
   }
 
   // Neighbour grid over the domain.
-  if (!configure_grid(s.grid, {static_cast<Real>(m.domain_min[0]), static_cast<Real>(m.domain_min[1])},
-                      {static_cast<Real>(m.domain_max[0]), static_cast<Real>(m.domain_max[1])},
-                      static_cast<Real>(m.support_radius), m.periodic)) {
+  std::array<Real, 3> grid_lower{}, grid_upper{};
+  for (int d = 0; d < 3; ++d) {
+    grid_lower[d] = static_cast<Real>(m.domain_min[d]);
+    grid_upper[d] = static_cast<Real>(m.domain_max[d]);
+  }
+  if (!configure_grid(s.grid, m.dimension, grid_lower, grid_upper, static_cast<Real>(m.support_radius),
+                      m.periodic)) {
     throw CompileError("a periodic direction of the tank must be at least 3 kernel supports (" +
                        std::to_string(3 * m.support_radius) + " m) long");
   }

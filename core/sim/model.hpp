@@ -29,18 +29,19 @@ const char* stage_name(Stage s);
 
 struct Model {
   std::string case_name;
+  int dimension = 2;               // 2 (x, y; y up) or 3 (x, y, z; z up): the scene's
 
   // Fluid constants
   double spacing = 0.0;            // dx, m
   double rest_density = 0.0;       // rho0, kg/m^3
-  double particle_mass = 0.0;      // rho0 dx^2, kg per metre of width
+  double particle_mass = 0.0;      // rho0 times the lattice's volume per particle: kg per metre of width (2D), kg (3D)
   double smoothing_length = 0.0;   // h, m
   double support_radius = 0.0;     // 2h, m (both kernels)
   double sound_speed = 0.0;        // c0, m/s
   double eos_gamma = 7.0;          // Tait exponent, -
   double eos_stiffness = 0.0;      // B = c0^2 rho0 / gamma, Pa
   double background_pressure = 0.0;  // p_b, Pa
-  std::array<double, 2> gravity{0.0, -9.81};  // m/s^2
+  std::array<double, 3> gravity{0.0, -9.81, 0.0};  // m/s^2 (third component: 3D only)
 
   // Method choices
   KernelType kernel = KernelType::wendland;
@@ -61,11 +62,12 @@ struct Model {
   double output_interval = 0.0;    // s
 
   // Domain: particles outside [domain_min, domain_max) are removed (not in a
-  // periodic direction, where positions wrap over [0, period)).
-  std::array<double, 2> domain_min{0.0, 0.0};  // m
-  std::array<double, 2> domain_max{0.0, 0.0};  // m
-  std::array<bool, 2> periodic{false, false};
-  std::array<double, 2> period{0.0, 0.0};      // m
+  // periodic direction, where positions wrap over [0, period)). Per
+  // direction x, y, z; the first `dimension` are used.
+  std::array<double, 3> domain_min{0.0, 0.0, 0.0};  // m
+  std::array<double, 3> domain_max{0.0, 0.0, 0.0};  // m
+  std::array<bool, 3> periodic{false, false, false};
+  std::array<double, 3> period{0.0, 0.0, 0.0};      // m
 
   // Divergence bounds
   double density_min = 0.0;        // kg/m^3
@@ -73,11 +75,11 @@ struct Model {
   double speed_max = 0.0;          // m/s (the speed of sound)
   // Fluid beyond these went through a wall (behind its first particle layer);
   // +-infinity where there is no wall (open top, periodic directions).
-  std::array<double, 2> fluid_min{0.0, 0.0};  // m
-  std::array<double, 2> fluid_max{0.0, 0.0};  // m
+  std::array<double, 3> fluid_min{0.0, 0.0, 0.0};  // m
+  std::array<double, 3> fluid_max{0.0, 0.0, 0.0};  // m
   // The side walls end at the tank top: fluid beside them above it went over
   // a wall, not through it (and leaves the domain further out).
-  double wall_top = 0.0;                      // m
+  double wall_top = 0.0;                      // m, along the vertical (y in 2D, z in 3D)
 
   // Rigid bodies (none: the body_motion stage is not in the pipeline).
   std::vector<BodyModel> bodies;     // ordered by first particle id

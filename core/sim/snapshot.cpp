@@ -20,7 +20,13 @@ Snapshot make_snapshot(const Model& model, const State& s) {
   snap.time = s.time;
   snap.step = s.step;
   snap.dt = s.dt;
+  snap.dimension = p.dimension;
+  const bool three_d = p.dimension == 3;
   for (auto* v : {&snap.x, &snap.y, &snap.vx, &snap.vy, &snap.pressure, &snap.density}) v->resize(n);
+  if (three_d) {
+    snap.z.resize(n);
+    snap.vz.resize(n);
+  }
   snap.kind.resize(n);
   snap.id.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
@@ -29,6 +35,10 @@ Snapshot make_snapshot(const Model& model, const State& s) {
     snap.y[k] = static_cast<float>(p.y[i]);
     snap.vx[k] = static_cast<float>(p.vx[i]);
     snap.vy[k] = static_cast<float>(p.vy[i]);
+    if (three_d) {
+      snap.z[k] = static_cast<float>(p.z[i]);
+      snap.vz[k] = static_cast<float>(p.vz[i]);
+    }
     // Body particles: the pressure extrapolated for the last interaction (Adami 2012).
     snap.pressure[k] = static_cast<float>(p.kind[i] == ParticleKind::body ? p.pressure[i] : eos.pressure(p.density[i]));
     snap.density[k] = static_cast<float>(p.density[i]);

@@ -24,8 +24,9 @@ struct Snapshot {
   double time = 0.0;               // s
   std::int64_t step = 0;
   double dt = 0.0;                 // last time step, s
-  std::vector<float> x, y;         // [n] m
-  std::vector<float> vx, vy;       // [n] m/s
+  int dimension = 2;               // 2 (x, y; y up) or 3 (x, y, z; z up)
+  std::vector<float> x, y, z;      // [n] m (z: 3D only, else empty)
+  std::vector<float> vx, vy, vz;   // [n] m/s (vz: 3D only, else empty)
   std::vector<float> pressure;     // [n] Pa
   std::vector<float> density;      // [n] kg/m^3
   std::vector<std::uint8_t> kind;  // [n] ParticleKind

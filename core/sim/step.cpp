@@ -1,7 +1,9 @@
 // One time step as named stages (design.md): neighbour grid -> fluid forces ->
 // integrate -> [body motion] -> [shifting] -> removal of particles that left the domain.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <span>
 
 #include "sim/simulation.hpp"
 #include "sph/adami_2012_boundary_pressure.hpp"
@@ -31,15 +33,14 @@ namespace {
 
 // Stage neighbour_grid: sort every per-particle array by cell.
 void sort_particles(State& s) {
-  sort_by_cell(s.grid, s.particles.x, s.particles.y, s.order);
   ParticleArrays& p = s.particles;
-  for (std::vector<Real>* a : {&p.x, &p.y, &p.vx, &p.vy, &p.density, &p.pressure}) {
-    apply_order(*a, s.order, s.scratch_real);
+  sort_by_cell(s.grid, p.x, p.y, p.z, s.order);
+  for (std::vector<Real>* a : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.density, &p.pressure}) {
+    if (a->size() == p.size()) apply_order(*a, s.order, s.scratch_real);  // z, vz: 3D only
   }
   apply_order(p.kind, s.order, s.scratch_kind);
   apply_order(p.id, s.order, s.scratch_id);
-  IntegratorMemory& m = s.memory;
-  for (std::vector<Real>* a : {&m.x, &m.y, &m.vx, &m.vy, &m.density}) {
+  for (std::vector<Real>* a : s.memory.arrays()) {
     if (a->size() == p.size()) apply_order(*a, s.order, s.scratch_real);
   }
 }
@@ -56,12 +57,12 @@ void fluid_forces(const Model& m, State& s, double time) {
     for (std::size_t b = 0; b < m.bodies.size(); ++b)
       s.body_acceleration[b] = body_acceleration(m.bodies[b], m.body_constants, s.paddles, s.bodies[b], time);
     const ParticleArrays& p = s.particles;
-    const auto wall_acceleration = [&](std::size_t i) -> std::array<Real, 2> {
+    const auto wall_acceleration = [&](std::size_t i) -> std::array<Real, 3> {
       const std::size_t b = body_of_particle(m.bodies, p.id[i]);
       const BodyModel& body = m.bodies[b];
       const Vec2d arm = rotate(body.offsets[p.id[i] - body.first_id], s.bodies[b].angle);
       const Vec2d a = s.body_acceleration[b].at(arm);
-      return {static_cast<Real>(a[0]), static_cast<Real>(a[1])};
+      return {static_cast<Real>(a[0]), static_cast<Real>(a[1]), Real(0)};
     };
     adami_2012_boundary_pressure(m.fluid, s.grid, ParticleKind::body, s.particles, wall_acceleration);
   }
@@ -76,6 +77,7 @@ void body_loads(const Model& m, State& s) {
 // Stage damping: v *= exp(-strength s^2 dt) in each zone, s = 0 at x[0] to 1 at x[1].
 void damp(const Model& m, State& s, double dt) {
   ParticleArrays& p = s.particles;
+  const bool three_d = p.dimension == 3;
   for (const Model::DampingZone& z : m.damping_zones) {
     const double span = z.to - z.from;
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -85,6 +87,7 @@ void damp(const Model& m, State& s, double dt) {
       const double f = std::exp(-z.strength * std::min(u * u, 1.0) * dt);
       p.vx[i] *= static_cast<Real>(f);
       p.vy[i] *= static_cast<Real>(f);
+      if (three_d) p.vz[i] *= static_cast<Real>(f);
     }
   }
 }
@@ -105,10 +108,12 @@ double time_step(const Model& m, const State& s, double stop_time) {
 void remove_escaped(const Model& m, State& s) {
   ParticleArrays& p = s.particles;
   const std::size_t n = p.size();
-  for (int d = 0; d < 2; ++d) {
+  const int dims = p.dimension;
+  const std::array<std::vector<Real>*, 3> memory_position = {&s.memory.x, &s.memory.y, &s.memory.z};
+  for (int d = 0; d < dims; ++d) {
     if (!m.periodic[d]) continue;
-    std::vector<Real>& c = d == 0 ? p.x : p.y;
-    std::vector<Real>* memory = d == 0 ? &s.memory.x : &s.memory.y;
+    std::vector<Real>& c = *p.position(d);
+    std::vector<Real>* memory = memory_position[static_cast<std::size_t>(d)];
     const Real period = static_cast<Real>(m.period[d]);
     for (std::size_t i = 0; i < n; ++i) {
       Real shift = 0;
@@ -121,34 +126,37 @@ void remove_escaped(const Model& m, State& s) {
   }
   auto outside = [&](std::size_t i) {
     if (p.kind[i] == ParticleKind::body) return false;  // bodies keep their particles wherever they go
-    for (int d = 0; d < 2; ++d) {
+    for (int d = 0; d < dims; ++d) {
       if (m.periodic[d]) continue;
-      const double c = d == 0 ? p.x[i] : p.y[i];
+      const double c = (*p.position(d))[i];
       if (c < m.domain_min[d] || c >= m.domain_max[d]) return true;
     }
     return false;
   };
+  // The arrays to compact: z and vz (and the memory's) only where in use.
+  std::array<std::vector<Real>*, 15> in_use{};  // no allocation in a step
+  std::size_t arrays = 0;
+  for (std::vector<Real>* a : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.density, &p.pressure}) {
+    if (a->size() == n) in_use[arrays++] = a;
+  }
+  for (std::vector<Real>* a : s.memory.arrays()) {
+    if (a->size() == n) in_use[arrays++] = a;
+  }
+  const std::span<std::vector<Real>* const> reals(in_use.data(), arrays);
   std::size_t kept = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (outside(i)) continue;
     if (kept != i) {
-      p.x[kept] = p.x[i]; p.y[kept] = p.y[i]; p.vx[kept] = p.vx[i]; p.vy[kept] = p.vy[i];
-      p.density[kept] = p.density[i]; p.pressure[kept] = p.pressure[i];
+      for (std::vector<Real>* a : reals) (*a)[kept] = (*a)[i];
       p.kind[kept] = p.kind[i]; p.id[kept] = p.id[i];
-      IntegratorMemory& mem = s.memory;
-      for (std::vector<Real>* a : {&mem.x, &mem.y, &mem.vx, &mem.vy, &mem.density}) {
-        if (a->size() == n) (*a)[kept] = (*a)[i];
-      }
     }
     ++kept;
   }
   if (kept == n) return;
   s.removed += n - kept;
-  p.resize(kept);
-  IntegratorMemory& mem = s.memory;
-  for (std::vector<Real>* a : {&mem.x, &mem.y, &mem.vx, &mem.vy, &mem.density}) {
-    if (a->size() == n) a->resize(kept);
-  }
+  for (std::vector<Real>* a : reals) a->resize(kept);
+  p.kind.resize(kept);
+  p.id.resize(kept);
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 add_library(flotsam_sph STATIC
   neighbour_grid.cpp
   fluid_forces.cpp
+  fluid_forces_2d.cpp
+  fluid_forces_3d.cpp
   integrators.cpp
   lind_2012_shifting.cpp
   sun_2017_shifting.cpp

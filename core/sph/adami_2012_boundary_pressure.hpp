@@ -26,8 +26,8 @@ namespace flotsam {
 // pressure is kept at or above the background pressure (no suction that the
 // tensile instability would turn into sticking). Particles sorted by `grid`.
 // `wall_acceleration(i)`, when given, is a_w of particle i (m/s^2); without
-// it the walls are taken as unaccelerated.
-using WallAcceleration = std::function<std::array<Real, 2>(std::size_t)>;
+// it the walls are taken as unaccelerated (2D: the third component is unused).
+using WallAcceleration = std::function<std::array<Real, 3>(std::size_t)>;
 void adami_2012_boundary_pressure(const FluidParameters& params, const NeighbourGrid& grid, ParticleKind which,
                                   ParticleArrays& particles, const WallAcceleration& wall_acceleration = {});
 

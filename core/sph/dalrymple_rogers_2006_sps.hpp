@@ -30,3 +30,27 @@ inline void dalrymple_rogers_2006_stress(Real dudx, Real dudy, Real dvdx, Real d
 }
 
 }  // namespace flotsam
+
+namespace flotsam {
+
+// The same in 3D: G[a][b] = du_a/dx_b -> T = tau / rho as (xx, xy, xz, yy, yz, zz).
+inline void dalrymple_rogers_2006_stress(const Real (&G)[3][3], Real spacing, Real (&t)[6]) {
+  const Real sxx = G[0][0], syy = G[1][1], szz = G[2][2];
+  const Real sxy = Real(0.5) * (G[0][1] + G[1][0]);
+  const Real sxz = Real(0.5) * (G[0][2] + G[2][0]);
+  const Real syz = Real(0.5) * (G[1][2] + G[2][1]);
+  const Real s2 = Real(2) * (sxx * sxx + syy * syy + szz * szz) +
+                  Real(4) * (sxy * sxy + sxz * sxz + syz * syz);  // |S|^2 = 2 S_ab S_ab
+  const Real smag = std::sqrt(s2);
+  const Real nu_t = kSmagorinsky * kSmagorinsky * spacing * spacing * smag;
+  const Real trace = sxx + syy + szz;
+  const Real iso = Real(2) / Real(3) * (nu_t * trace + kSpsBlin * spacing * spacing * s2);
+  t[0] = Real(2) * nu_t * sxx - iso;
+  t[1] = Real(2) * nu_t * sxy;
+  t[2] = Real(2) * nu_t * sxz;
+  t[3] = Real(2) * nu_t * syy - iso;
+  t[4] = Real(2) * nu_t * syz;
+  t[5] = Real(2) * nu_t * szz - iso;
+}
+
+}  // namespace flotsam

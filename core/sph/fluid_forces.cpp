@@ -1,25 +1,20 @@
 #include "sph/fluid_forces.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <cstddef>
-#include <cstdint>
-#include <type_traits>
 
-#include "sph/dalrymple_rogers_2006_sps.hpp"
-#include "sph/fourtakas_2019.hpp"
-#include "sph/lo_shao_2002_laminar.hpp"
-#include "sph/molteni_colagrossi_2009.hpp"
-#include "sph/monaghan_1992_viscosity.hpp"
-#include "sph/monaghan_lattanzio_1985.hpp"
 #include "sph/tait_eos.hpp"
-#include "sph/wendland_1995.hpp"
-
-#ifndef FLOTSAM_FLOAT_PAIRS
-#define FLOTSAM_FLOAT_PAIRS 0
-#endif
 
 namespace flotsam {
+
+// The interaction for one dimension: sph/fluid_interaction.hpp, instantiated
+// in fluid_forces_2d.cpp and fluid_forces_3d.cpp.
+namespace interaction {
+template <int D>
+void compute(const FluidParameters& params, const ParticleArrays& particles, const NeighbourGrid& grid,
+             FluidRates& rates);
+extern template void compute<2>(const FluidParameters&, const ParticleArrays&, const NeighbourGrid&, FluidRates&);
+extern template void compute<3>(const FluidParameters&, const ParticleArrays&, const NeighbourGrid&, FluidRates&);
+}  // namespace interaction
 
 void update_pressure(const FluidParameters& params, ParticleArrays& particles) {
   const TaitEos eos{params.rest_density, params.eos_stiffness, params.eos_gamma, params.background_pressure};
@@ -28,371 +23,31 @@ void update_pressure(const FluidParameters& params, ParticleArrays& particles) {
   for (std::size_t i = 0; i < n; ++i) particles.pressure[i] = eos.pressure(particles.density[i]);
 }
 
-namespace {
-
-// SPS first pass: velocity gradient of each fluid particle -> T = tau / rho.
-template <class Kernel>
-void sps_stress(const FluidParameters& prm, const Kernel& kernel, const ParticleArrays& P,
-                const NeighbourGrid& grid, FluidRates& out) {
-  const std::size_t n = P.size();
-  const Real support2 = Real(4) * prm.smoothing_length * prm.smoothing_length;
-  const Real min_r2 = Real(1e-12) * prm.smoothing_length * prm.smoothing_length;
-  const Real mass = prm.particle_mass;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (P.kind[i] != ParticleKind::fluid) {
-      out.txx[i] = out.txy[i] = out.tyy[i] = 0;
-      continue;
-    }
-    const Real xi = P.x[i], yi = P.y[i], vxi = P.vx[i], vyi = P.vy[i];
-    Real g00 = 0, g01 = 0, g10 = 0, g11 = 0;  // du/dx, du/dy, dv/dx, dv/dy
-    for_each_neighbour_run(grid, grid.cell_of[i], [&](std::uint32_t b, std::uint32_t e, Real sx, Real sy) {
-      for (std::uint32_t j = b; j < e; ++j) {
-        const Real dx = xi - (P.x[j] + sx), dy = yi - (P.y[j] + sy);
-        const Real r2 = dx * dx + dy * dy;
-        if (r2 >= support2 || r2 < min_r2) continue;
-        const Real F = kernel.gradient_factor(std::sqrt(r2));
-        const Real w = -mass / P.density[j] * F;  // V_j times minus grad factor
-        const Real dvx = vxi - P.vx[j], dvy = vyi - P.vy[j];
-        g00 += w * dvx * dx; g01 += w * dvx * dy;
-        g10 += w * dvy * dx; g11 += w * dvy * dy;
-      }
-    });
-    dalrymple_rogers_2006_stress(g00, g01, g10, g11, prm.spacing, out.txx[i], out.txy[i], out.tyy[i]);
-  }
-}
-
-// Particles are processed in blocks of kLanes consecutive sorted particles in
-// at most two neighbouring cells of one row: they share one set of neighbour
-// runs, and the pair terms of one neighbour j with all the block's particles
-// are one fixed-width loop the compiler vectorises (one lane per particle i).
-// Each lane still sums its own neighbours one at a time in the fixed run
-// order, so the results do not depend on the vector width (SSE2, AVX2 or
-// AVX-512 clone) or on the thread count; in double they are the scalar
-// loop's, bit for bit.
-//
-// T: the arithmetic type of the pair loop. double gives the scalar loop's
-// bits; float doubles the lanes per vector. With float, the loop reads float
-// copies of the neighbour fields made once per interaction, and densities as
-// rho - rho0 (so density differences keep their digits).
-template <class T>
-constexpr int kLanes = static_cast<int>(64 / sizeof(T));  // one AVX-512 vector
-
-// Start of each block in sorted order, then n. `blocks` has capacity n + 1
-// from the first call, so a step allocates nothing.
-void form_blocks(const NeighbourGrid& grid, std::size_t n, std::size_t lanes, std::vector<std::uint32_t>& blocks) {
-  const std::uint32_t nx = static_cast<std::uint32_t>(grid.cells[0]);
-  // Two cells per block, except in a periodic x direction under 4 cells wide
-  // (the 4-column stencil would see a cell twice).
-  const std::uint32_t span = grid.periodic[0] && nx < 4 ? 0 : 1;
-  blocks.reserve(n + 1);
-  blocks.clear();
-  const std::uint32_t* cell = grid.cell_of.data();
-  std::size_t i = 0;
-  while (i < n) {
-    blocks.push_back(static_cast<std::uint32_t>(i));
-    const std::uint32_t c0 = cell[i], row_end = (c0 / nx + 1) * nx;
-    const std::uint32_t c_max = std::min(c0 + span, row_end - 1);
-    std::size_t k = i + 1;
-    while (k < n && k - i < lanes && cell[k] <= c_max) ++k;
-    i = k;
-  }
-  blocks.push_back(static_cast<std::uint32_t>(n));
-}
-
-// One block's particles, lane l = particle first + l; lanes past the block's
-// end are parked far away, so that no neighbour is within their support.
-template <class T>
-struct Lanes {
-  static constexpr int n = kLanes<T>;
-  alignas(64) T x[n], y[n], vx[n], vy[n], rho[n], pr[n], fluid[n];
-  alignas(64) T txx[n], txy[n], tyy[n];  // T / rho (laminar_sps only)
-  alignas(64) T ax[n], ay[n], dr[n], visc[n];  // the sums
-  alignas(64) T half_gradient[n];  // k of the hydrostatic density gradient (Fourtakas only), kg s^2/m^5
-};
-
-// Constants of the pair terms. rho_base is subtracted from the densities the
-// loop reads (rho0 with float pairs, 0 with double).
-template <class T>
-struct PairConstants {
-  T h, support2, min_r2, eta2, mass, alpha_c0_h, four_nu_mass, two_delta_h_c0;
-  T rho0_over_c0sq, compress_a1, compress_a2, inv_rho0, excess_shift;  // Fourtakas (fourtakas_2019.hpp)
-  T gx, gy, rho_base;
-};
-
-// The neighbour fields the pair loop reads, [n] in sorted order: the
-// particle arrays themselves (double pairs) or float copies of them.
-template <class T>
-struct PairFields {
-  const T *x, *y, *vx, *vy, *rho, *pterm, *vol, *fluid;
-  const T *txx, *txy, *tyy;  // T / rho (laminar_sps only)
-};
-
-// The build targets generic x86-64 (SSE2: two doubles per vector) unless
-// FLOTSAM_NATIVE; with GCC on x86-64 the interaction is also compiled for
-// AVX2 and AVX-512 and the loader picks the best the CPU has (one indirect
-// call per run of neighbours, against some 200 pair terms a call).
-// Not under ThreadSanitizer or AddressSanitizer: the loader runs the clones'
-// (instrumented) ifunc resolver before the sanitizer runtime is up, and it crashes.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_THREAD__) && \
-    !defined(__SANITIZE_ADDRESS__)
-#define FLOTSAM_VECTOR_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#else
-#define FLOTSAM_VECTOR_CLONES
-#endif
-
-// The pair terms of the neighbours j in [b, e) (seen at x[j] + sx, y[j] + sy)
-// with every lane. Branch-free: a pair outside the support, the particle
-// itself, and boundary-boundary pairs add zero (selected, not multiplied).
-template <class T, class Kernel, ViscosityModel kViscosity, DiffusionModel kDiffusion>
-FLOTSAM_VECTOR_CLONES void pair_run(const PairConstants<T>& c, const Kernel& kernel, const PairFields<T>& f,
-                                    std::uint32_t b, std::uint32_t e, T sx, T sy, Lanes<T>& L) {
-  // Constants in locals: loads through `c` inside a selected arm "could trap"
-  // and would stop the if-conversion the vectoriser needs.
-  const T h = c.h, support2 = c.support2, min_r2 = c.min_r2, eta2 = c.eta2, mass = c.mass;
-  const T alpha_c0_h = c.alpha_c0_h, four_nu_mass = c.four_nu_mass, two_delta_h_c0 = c.two_delta_h_c0;
-  const T gx = c.gx, gy = c.gy, rho_base2 = c.rho_base + c.rho_base;
-  for (std::uint32_t j = b; j < e; ++j) {
-    const T xj = f.x[j] + sx, yj = f.y[j] + sy, vxj = f.vx[j], vyj = f.vy[j];
-    const T rhoj = f.rho[j], prj = f.pterm[j], volj = f.vol[j], fj = f.fluid[j];
-    T kj = 0;  // the neighbour's half hydrostatic gradient (Fourtakas), once per neighbour
-    if constexpr (kDiffusion == DiffusionModel::fourtakas) {
-      kj = fourtakas_2019_half_gradient(c.rho0_over_c0sq, c.compress_a1, c.compress_a2,
-                                        rhoj * c.inv_rho0 + c.excess_shift);
-    }
-    T txxj = 0, txyj = 0, tyyj = 0;
-    if constexpr (kViscosity == ViscosityModel::laminar_sps) {
-      txxj = f.txx[j]; txyj = f.txy[j]; tyyj = f.tyy[j];
-    }
-#pragma omp simd
-    for (int l = 0; l < Lanes<T>::n; ++l) {
-      const T dx = L.x[l] - xj, dy = L.y[l] - yj;  // r_ij
-      const T r2 = dx * dx + dy * dy;
-      const bool pair = (r2 < support2) & (r2 >= min_r2) & (L.fluid[l] + fj > T(0));
-      const T F = kernel.template gradient_factor<T>(std::sqrt(r2));  // grad_i W_ij = F r_ij
-      const T dvx = L.vx[l] - vxj, dvy = L.vy[l] - vyj;  // v_ij
-      const T v_dot_r = dvx * dx + dvy * dy;
-      const T inv_r2_eta2 = T(1) / (r2 + eta2);
-
-      // Continuity: d rho_i/dt = sum_j m_j v_ij . grad_i W_ij (Monaghan 1992).
-      const T continuity = mass * F * v_dot_r;
-      L.dr[l] += pair ? continuity : T(0);
-      // Density diffusion between fluid particles.
-      if constexpr (kDiffusion != DiffusionModel::none) {
-        T drho = rhoj - L.rho[l];
-        if constexpr (kDiffusion == DiffusionModel::fourtakas) {
-          drho -= (L.half_gradient[l] + kj) * -(gx * dx + gy * dy);  // rho^H_ji, g . r_ji = -g . r_ij
-        }
-        const T diffusion = molteni_colagrossi_2009_term(two_delta_h_c0, drho, F, r2, inv_r2_eta2, volj);
-        L.dr[l] += pair ? diffusion * L.fluid[l] * fj : T(0);  // fluid-fluid pairs only
-      }
-      // Momentum: pressure (Monaghan 1992 symmetric form) and viscosity. Wall
-      // lanes compute these too; their sums are dropped.
-      T coef = -(L.pr[l] + prj);
-      const T visc = std::abs(h * v_dot_r * inv_r2_eta2);
-      const T visc_pair = pair ? visc : T(0);
-      L.visc[l] = L.visc[l] < visc_pair ? visc_pair : L.visc[l];
-      if constexpr (kViscosity == ViscosityModel::artificial) {
-        coef -= monaghan_1992_pi(alpha_c0_h, v_dot_r, inv_r2_eta2, rho_base2 + L.rho[l], rhoj);
-        const T ax = mass * coef * F * dx, ay = mass * coef * F * dy;
-        L.ax[l] += pair ? ax : T(0);
-        L.ay[l] += pair ? ay : T(0);
-      } else {
-        // SPS stress: sum_j m_j (T_i/rho_i + T_j/rho_j) . grad_i W_ij
-        const T txx = L.txx[l] + txxj, txy = L.txy[l] + txyj, tyy = L.tyy[l] + tyyj;
-        const T lam = lo_shao_2002_coefficient(four_nu_mass, F, r2, eta2, rho_base2 + L.rho[l], rhoj);
-        const T ax = mass * F * (coef * dx + txx * dx + txy * dy) + lam * dvx;
-        const T ay = mass * F * (coef * dy + txy * dx + tyy * dy) + lam * dvy;
-        L.ax[l] += pair ? ax : T(0);
-        L.ay[l] += pair ? ay : T(0);
-      }
-    }
-  }
-}
-
-template <class T, class Kernel, ViscosityModel kViscosity, DiffusionModel kDiffusion>
-void interact(const FluidParameters& prm, const ParticleArrays& P, const NeighbourGrid& grid,
-              FluidRates& out) {
-  const Kernel kernel(prm.smoothing_length);
-  constexpr bool kLaminar = kViscosity == ViscosityModel::laminar_sps;
-  if constexpr (kLaminar) sps_stress(prm, kernel, P, grid, out);
-
-  const std::size_t n = P.size();
-  const Real h = prm.smoothing_length;
-  constexpr bool kFloatPairs = !std::is_same_v<T, Real>;
-  const Real rho_base = kFloatPairs ? prm.rest_density : Real(0);
-  const PairConstants<T> c{T(h),
-                        T(Real(4) * h * h),      // support radius squared
-                        T(Real(1e-12) * h * h),  // excludes the particle itself
-                        T(Real(0.01) * h * h),   // eta^2
-                        T(prm.particle_mass),
-                        T(prm.alpha * prm.sound_speed * h),
-                        T(Real(4) * prm.nu * prm.particle_mass),
-                        T(Real(2) * prm.delta * h * prm.sound_speed),
-                        T(prm.rest_density * prm.rest_density / (prm.eos_gamma * prm.eos_stiffness)),
-                        T(Real(2) - prm.eos_gamma),
-                        T((Real(2) - prm.eos_gamma) * (Real(1) - prm.eos_gamma) / Real(2)),
-                        T(Real(1) / prm.rest_density),
-                        T(rho_base / prm.rest_density - Real(1)),
-                        T(prm.gravity[0]),
-                        T(prm.gravity[1]),
-                        T(rho_base)};
-  const Real* rho = P.density.data(); const Real* p = P.pressure.data();
-  const ParticleKind* kind = P.kind.data();
-
-  // Per-particle factors of the pair terms, once per particle rather than once
-  // per pair (the same operations, so the same bits): p_j / rho_j^2, m / rho_j,
-  // 1 for a fluid particle and 0 for a boundary one, and T / rho (SPS).
-  Real* pterm = out.pressure_term.data();
-  Real* vol = out.volume.data();
-  Real* fluid = out.fluid_weight.data();
-  Real* sps = out.sps_over_density.data();  // [3 n] txx, txy, tyy over rho
-  // Its three rows; without SPS the array is empty (data() may be null, and
-  // null + n is undefined), so no row pointers into it
-  const Real* sps_rows[3] = {sps, kLaminar ? sps + n : nullptr, kLaminar ? sps + 2 * n : nullptr};
-#pragma omp parallel for schedule(static)
-  for (std::size_t j = 0; j < n; ++j) {
-    pterm[j] = p[j] / (rho[j] * rho[j]);
-    vol[j] = prm.particle_mass / rho[j];
-    fluid[j] = kind[j] == ParticleKind::fluid ? Real(1) : Real(0);
-    if constexpr (kLaminar) {
-      sps[j] = out.txx[j] / rho[j]; sps[n + j] = out.txy[j] / rho[j]; sps[2 * n + j] = out.tyy[j] / rho[j];
-    }
-  }
-  PairFields<T> f{};
-  if constexpr (kFloatPairs) {
-    // Float copies, [fields x n]: x, y, vx, vy, rho - rho0, p/rho^2, m/rho, fluid, T/rho (SPS).
-    const std::size_t fields = kLaminar ? 11 : 8;
-    out.pair_copies.resize(fields * n);
-    T* a = out.pair_copies.data();
-    const Real* source[11] = {P.x.data(), P.y.data(), P.vx.data(), P.vy.data(), rho, pterm, vol, fluid,
-                              sps_rows[0], sps_rows[1], sps_rows[2]};
-#pragma omp parallel for schedule(static)
-    for (std::size_t j = 0; j < n; ++j) {
-      for (std::size_t k = 0; k < fields; ++k) a[k * n + j] = static_cast<T>(source[k][j] - (k == 4 ? rho_base : 0));
-    }
-    f = {a, a + n, a + 2 * n, a + 3 * n, a + 4 * n, a + 5 * n, a + 6 * n, a + 7 * n,
-         kLaminar ? a + 8 * n : nullptr, kLaminar ? a + 9 * n : nullptr, kLaminar ? a + 10 * n : nullptr};
-  } else {
-    f = {P.x.data(), P.y.data(), P.vx.data(), P.vy.data(), rho, pterm, vol, fluid,
-         sps_rows[0], sps_rows[1], sps_rows[2]};
-  }
-  form_blocks(grid, n, Lanes<T>::n, out.blocks);
-  const std::uint32_t* blocks = out.blocks.data();
-  const std::ptrdiff_t block_count = static_cast<std::ptrdiff_t>(out.blocks.size()) - 1;
-
-  Real max_acc2 = 0, max_visc = 0;
-#pragma omp parallel for schedule(static) reduction(max : max_acc2, max_visc)
-  for (std::ptrdiff_t k = 0; k < block_count; ++k) {
-    const std::uint32_t first = blocks[k], end = blocks[k + 1];
-    const int count = static_cast<int>(end - first);
-    Lanes<T> L;
-    for (int l = 0; l < Lanes<T>::n; ++l) {
-      const bool live = l < count;
-      const std::uint32_t i = live ? first + static_cast<std::uint32_t>(l) : first;
-      L.x[l] = live ? f.x[i] : f.x[i] + T(1000) * c.h;  // parked 500 supports away (finite terms, all dropped)
-      L.y[l] = f.y[i]; L.vx[l] = f.vx[i]; L.vy[l] = f.vy[i];
-      L.rho[l] = f.rho[i]; L.pr[l] = f.pterm[i]; L.fluid[l] = f.fluid[i];
-      if constexpr (kLaminar) {
-        L.txx[l] = f.txx[i]; L.txy[l] = f.txy[i]; L.tyy[l] = f.tyy[i];
-      } else {
-        L.txx[l] = L.txy[l] = L.tyy[l] = 0;
-      }
-      L.ax[l] = L.ay[l] = L.dr[l] = L.visc[l] = 0;
-      L.half_gradient[l] = kDiffusion == DiffusionModel::fourtakas
-                               ? fourtakas_2019_half_gradient(c.rho0_over_c0sq, c.compress_a1, c.compress_a2,
-                                                              L.rho[l] * c.inv_rho0 + c.excess_shift)
-                               : T(0);
-    }
-    for_each_neighbour_run(grid, grid.cell_of[first], grid.cell_of[end - 1],
-                           [&](std::uint32_t b, std::uint32_t e, Real sx, Real sy) {
-                             pair_run<T, Kernel, kViscosity, kDiffusion>(c, kernel, f, b, e, T(sx), T(sy), L);
-                           });
-    for (int l = 0; l < count; ++l) {
-      const std::uint32_t i = first + static_cast<std::uint32_t>(l);
-      const bool fluid_i = kind[i] == ParticleKind::fluid;
-      // Body particles also gather the fluid's force on them (pressure and
-      // viscosity from fluid neighbours only): the pair terms are antisymmetric,
-      // so m_k a_k summed over a body is minus the body's force on the fluid.
-      const bool body_i = kind[i] == ParticleKind::body;
-      out.density_rate[i] = L.dr[l];
-      Real axi = L.ax[l], ayi = L.ay[l];
-      if (fluid_i) {
-        axi += prm.gravity[0];
-        ayi += prm.gravity[1];
-        max_acc2 = std::max(max_acc2, axi * axi + ayi * ayi);
-        max_visc = std::max(max_visc, Real(L.visc[l]));
-      }
-      out.ax[i] = fluid_i || body_i ? axi : Real(0);
-      out.ay[i] = fluid_i || body_i ? ayi : Real(0);
-    }
-  }
-  out.max_acceleration = std::sqrt(max_acc2);
-  out.max_viscous_rate = max_visc;
-}
-
-template <class T, class Kernel, ViscosityModel kViscosity>
-void dispatch_diffusion(const FluidParameters& prm, const ParticleArrays& P, const NeighbourGrid& g,
-                        FluidRates& out) {
-  switch (prm.diffusion) {
-    case DiffusionModel::fourtakas: return interact<T, Kernel, kViscosity, DiffusionModel::fourtakas>(prm, P, g, out);
-    case DiffusionModel::molteni: return interact<T, Kernel, kViscosity, DiffusionModel::molteni>(prm, P, g, out);
-    case DiffusionModel::none: return interact<T, Kernel, kViscosity, DiffusionModel::none>(prm, P, g, out);
-  }
-}
-
-template <class T, class Kernel>
-void dispatch_viscosity(const FluidParameters& prm, const ParticleArrays& P, const NeighbourGrid& g,
-                        FluidRates& out) {
-  switch (prm.viscosity) {
-    case ViscosityModel::artificial: return dispatch_diffusion<T, Kernel, ViscosityModel::artificial>(prm, P, g, out);
-    case ViscosityModel::laminar_sps: return dispatch_diffusion<T, Kernel, ViscosityModel::laminar_sps>(prm, P, g, out);
-  }
-}
-
-// Float pairs exist for the artificial viscosity only (see compute_fluid_forces).
-template <class T>
-void dispatch_kernel(const FluidParameters& prm, const ParticleArrays& P, const NeighbourGrid& g, FluidRates& out) {
-  constexpr bool kFloat = !std::is_same_v<T, Real>;
-  switch (prm.kernel) {
-    case KernelType::wendland:
-      if constexpr (kFloat) return dispatch_diffusion<T, WendlandC2Kernel, ViscosityModel::artificial>(prm, P, g, out);
-      else return dispatch_viscosity<T, WendlandC2Kernel>(prm, P, g, out);
-    case KernelType::cubic:
-      if constexpr (kFloat) return dispatch_diffusion<T, CubicSplineKernel, ViscosityModel::artificial>(prm, P, g, out);
-      else return dispatch_viscosity<T, CubicSplineKernel>(prm, P, g, out);
-  }
-}
-
-}  // namespace
-
 void compute_fluid_forces(const FluidParameters& params, const ParticleArrays& particles,
                           const NeighbourGrid& grid, FluidRates& rates) {
   const std::size_t n = particles.size();
+  const bool three_d = params.dimension == 3;
+  const bool laminar = params.viscosity == ViscosityModel::laminar_sps;
   rates.ax.resize(n);
   rates.ay.resize(n);
+  if (three_d) rates.az.resize(n);
   rates.density_rate.resize(n);
   rates.pressure_term.resize(n);
   rates.volume.resize(n);
   rates.fluid_weight.resize(n);
-  if (params.viscosity == ViscosityModel::laminar_sps) rates.sps_over_density.resize(3 * n);
-  if (params.viscosity == ViscosityModel::laminar_sps) {
+  if (laminar) {
+    rates.sps_over_density.resize((three_d ? 6 : 3) * n);
     rates.txx.resize(n);
     rates.txy.resize(n);
     rates.tyy.resize(n);
+    if (three_d) {
+      rates.txz.resize(n);
+      rates.tyz.resize(n);
+      rates.tzz.resize(n);
+    }
   }
-  // Float pair terms (FLOTSAM_FLOAT_PAIRS builds) only where the validations
-  // showed they keep the results: the artificial viscosity without a
-  // background pressure (dam break, hydrostatic, floating cylinders: the same
-  // validation numbers to the digits printed). Taylor-Green (laminar + SPS,
-  // periodic, shifting) lost accuracy in float: decay rate 1.4% off at dx
-  // 0.02 against 0.0% in double (cause not found), so laminar_sps stays in
-  // double, and so do background pressures (their large equal parts of
-  // p_i/rho_i^2 + p_j/rho_j^2 would cancel float's digits away).
-  if (FLOTSAM_FLOAT_PAIRS && params.viscosity == ViscosityModel::artificial && params.background_pressure == 0) {
-    return dispatch_kernel<float>(params, particles, grid, rates);
-  }
-  return dispatch_kernel<Real>(params, particles, grid, rates);
+  if (three_d) return interaction::compute<3>(params, particles, grid, rates);
+  return interaction::compute<2>(params, particles, grid, rates);
 }
 
 }  // namespace flotsam

@@ -23,7 +23,7 @@ struct FluidParameters {
   DiffusionModel diffusion = DiffusionModel::fourtakas;
   Real smoothing_length = 0;   // h, m
   Real spacing = 0;            // dx, m
-  Real particle_mass = 0;      // kg per metre
+  Real particle_mass = 0;      // kg per metre (2D), kg (3D)
   Real sound_speed = 0;        // c0, m/s
   Real rest_density = 0;       // rho0, kg/m^3
   Real eos_stiffness = 0;      // B, Pa
@@ -32,21 +32,23 @@ struct FluidParameters {
   Real alpha = 0;              // artificial viscosity, -
   Real nu = 0;                 // kinematic viscosity, m^2/s
   Real delta = 0;              // density diffusion, -
-  std::array<Real, 2> gravity{0, 0};  // m/s^2
+  std::array<Real, 3> gravity{0, 0, 0};  // m/s^2 (the third component 3D only)
+  int dimension = 2;           // 2 (x, y; y up) or 3 (x, y, z; z up)
 };
 
 // Outputs and scratch of the interaction, [n] in the particles' current order.
 struct FluidRates {
-  std::vector<Real> ax, ay;          // [n] m/s^2: fluid: acceleration; body: the fluid's force / particle mass (no gravity); wall: 0
+  std::vector<Real> ax, ay, az;      // [n] m/s^2: fluid: acceleration; body: the fluid's force / particle mass (no gravity); wall: 0 (az: 3D only)
   std::vector<Real> density_rate;    // kg/m^3/s
   std::vector<Real> txx, txy, tyy;   // SPS stress / rho, m^2/s^2 (laminar_sps only)
-  std::vector<Real> shift_x, shift_y;  // particle shifting displacement, m (shifting only)
+  std::vector<Real> txz, tyz, tzz;   // the same, 3D only
+  std::vector<Real> shift_x, shift_y, shift_z;  // particle shifting displacement, m (shifting only; shift_z 3D only)
   // Scratch of the interaction, per particle: p / rho^2 and m / rho (computed
   // once per particle instead of once per pair; kept here so a step allocates nothing).
   std::vector<Real> pressure_term, volume;
   std::vector<Real> fluid_weight;    // [n] 1 for a fluid particle, 0 for a boundary one
   std::vector<std::uint32_t> blocks; // start of each block of particles sharing one neighbour set, then n
-  std::vector<Real> sps_over_density;  // [3 n] txx, txy, tyy over rho (laminar_sps only)
+  std::vector<Real> sps_over_density;  // [3 n] txx, txy, tyy over rho (2D), [6 n] txx, txy, txz, tyy, tyz, tzz (3D); laminar_sps only
   std::vector<float> pair_copies;      // [fields x n] float copies of the pair loop's fields (float pairs only)
   Real max_acceleration = 0;         // max |a| over fluid particles, m/s^2
   Real max_viscous_rate = 0;         // max |h v_ij . r_ij / (r^2 + eta^2)|, m/s

@@ -1,10 +1,11 @@
-// Time integrators of the fluid and of the dynamic boundary particles'
+// Time integrators of the fluid (2D and 3D: the particles' dimension) and of the dynamic boundary particles'
 // densities. Only fluid particles move here; boundary particles keep their
 // positions (walls) or are moved by their body. Boundary densities are kept
 // at or above rho0 so walls never pull fluid in (Crespo et al. 2007, as in
 // DualSPHysics).
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "sph/fluid_forces.hpp"
@@ -15,10 +16,15 @@ namespace flotsam {
 // Start-of-step (symplectic) or previous-step (Verlet) values, [n], in the
 // particles' current order.
 struct IntegratorMemory {
-  std::vector<Real> x, y;      // m
-  std::vector<Real> vx, vy;    // m/s
-  std::vector<Real> density;   // kg/m^3
-  void resize(std::size_t n) { x.resize(n); y.resize(n); vx.resize(n); vy.resize(n); density.resize(n); }
+  std::vector<Real> x, y, z;      // m (z: 3D only)
+  std::vector<Real> vx, vy, vz;   // m/s (vz: 3D only)
+  std::vector<Real> density;      // kg/m^3
+  void resize(std::size_t n, int dimension) {
+    x.resize(n); y.resize(n); vx.resize(n); vy.resize(n); density.resize(n);
+    if (dimension == 3) { z.resize(n); vz.resize(n); }
+  }
+  // Every array in use (z, vz empty in 2D), for reordering and removal.
+  std::array<std::vector<Real>*, 7> arrays() { return {&x, &y, &z, &vx, &vy, &vz, &density}; }
 };
 
 // Symplectic position Verlet (Leimkuhler et al. 1996; as in DualSPHysics, Monaghan 2005):

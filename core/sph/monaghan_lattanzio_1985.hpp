@@ -1,6 +1,7 @@
-// Cubic spline kernel in 2D (Monaghan & Lattanzio 1985, A&A 149:135), support 2h:
+// Cubic spline kernel (Monaghan & Lattanzio 1985, A&A 149:135), support 2h:
 //   W = aD (1 - 1.5 q^2 + 0.75 q^3)   for 0 <= q < 1
-//   W = aD 0.25 (2 - q)^3             for 1 <= q < 2,   aD = 10 / (7 pi h^2).
+//   W = aD 0.25 (2 - q)^3             for 1 <= q < 2,
+//   aD = 10 / (7 pi h^2) in 2D,  1 / (pi h^3) in 3D.
 // gradient_factor(r) = (1/r) dW/dr, so that grad_i W_ij = gradient_factor * r_ij.
 #pragma once
 
@@ -13,11 +14,13 @@ namespace flotsam {
 struct CubicSplineKernel {
   Real h = 0;      // smoothing length, m
   Real inv_h = 0;  // 1/h, 1/m
-  Real alpha = 0;  // aD, 1/m^2
+  Real alpha = 0;  // aD, 1/m^2 (2D) or 1/m^3 (3D)
 
-  explicit CubicSplineKernel(Real smoothing_length)
+  explicit CubicSplineKernel(Real smoothing_length, int dimension = 2)
       : h(smoothing_length), inv_h(Real(1) / smoothing_length),
-        alpha(Real(10) / (Real(7) * std::numbers::pi_v<Real> * smoothing_length * smoothing_length)) {}
+        alpha(dimension == 3
+                  ? Real(1) / (std::numbers::pi_v<Real> * smoothing_length * smoothing_length * smoothing_length)
+                  : Real(10) / (Real(7) * std::numbers::pi_v<Real> * smoothing_length * smoothing_length)) {}
 
   static constexpr Real support_factor = 2;  // support radius / h
 

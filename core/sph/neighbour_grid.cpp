@@ -5,11 +5,21 @@
 
 namespace flotsam {
 
-bool configure_grid(NeighbourGrid& grid, std::array<Real, 2> lower, std::array<Real, 2> upper,
-                    Real support_radius, std::array<bool, 2> periodic) {
+bool configure_grid(NeighbourGrid& grid, int dimension, std::array<Real, 3> lower, std::array<Real, 3> upper,
+                    Real support_radius, std::array<bool, 3> periodic) {
+  grid.dimension = dimension;
   grid.origin = lower;
   grid.periodic = periodic;
-  for (int d = 0; d < 2; ++d) {
+  for (int d = 0; d < 3; ++d) {
+    if (d >= dimension) {
+      // 2D: one layer of cells along z.
+      grid.origin[d] = 0;
+      grid.periodic[d] = false;
+      grid.cells[d] = 1;
+      grid.cell_size[d] = support_radius;
+      grid.period[d] = 0;
+      continue;
+    }
     const Real extent = upper[d] - lower[d];
     int n = static_cast<int>(std::floor(extent / support_radius * (1 + 1e-12)));  // 0.6/0.2 is 2.999...
     if (periodic[d]) {
@@ -44,24 +54,34 @@ inline int clamped_cell(Real cell_units, int cells) {
   return static_cast<int>(c);
 }
 
-}  // namespace
-
-void sort_by_cell(NeighbourGrid& grid, const std::vector<Real>& x, const std::vector<Real>& y,
-                  std::vector<std::uint32_t>& order) {
+// Cell of each particle, clamped to the grid: x fastest, then y, then z (3D).
+template <int D>
+void cell_keys(const NeighbourGrid& grid, const std::vector<Real>& x, const std::vector<Real>& y,
+               const std::vector<Real>& z, std::vector<std::uint32_t>& key) {
   const std::size_t n = x.size();
-  const int nx = grid.cells[0], ny = grid.cells[1];
+  const int nx = grid.cells[0], ny = grid.cells[1], nz = grid.cells[2];
   const Real inv_x = Real(1) / grid.cell_size[0], inv_y = Real(1) / grid.cell_size[1];
-  std::vector<std::uint32_t>& key = grid.cell_of;  // unsorted keys first, then sorted
-  key.resize(n);
-  order.resize(n);
-
-  // Cell of each particle, clamped to the grid.
+  const Real inv_z = Real(1) / grid.cell_size[2];
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const int cx = clamped_cell((x[i] - grid.origin[0]) * inv_x, nx);
     const int cy = clamped_cell((y[i] - grid.origin[1]) * inv_y, ny);
-    key[i] = static_cast<std::uint32_t>(cy * nx + cx);
+    int cell = cy * nx + cx;
+    if constexpr (D == 3) cell += clamped_cell((z[i] - grid.origin[2]) * inv_z, nz) * nx * ny;
+    key[i] = static_cast<std::uint32_t>(cell);
   }
+}
+
+}  // namespace
+
+void sort_by_cell(NeighbourGrid& grid, const std::vector<Real>& x, const std::vector<Real>& y,
+                  const std::vector<Real>& z, std::vector<std::uint32_t>& order) {
+  const std::size_t n = x.size();
+  std::vector<std::uint32_t>& key = grid.cell_of;  // unsorted keys first, then sorted
+  key.resize(n);
+  order.resize(n);
+  if (grid.dimension == 3) cell_keys<3>(grid, x, y, z, key);
+  else cell_keys<2>(grid, x, y, z, key);
 
   // Counting sort: counts, exclusive prefix sum, stable scatter.
   std::fill(grid.count.begin(), grid.count.end(), 0u);
@@ -76,6 +96,12 @@ void sort_by_cell(NeighbourGrid& grid, const std::vector<Real>& x, const std::ve
       key[k] = static_cast<std::uint32_t>(c);
     }
   }
+}
+
+void sort_by_cell(NeighbourGrid& grid, const std::vector<Real>& x, const std::vector<Real>& y,
+                  std::vector<std::uint32_t>& order) {
+  const std::vector<Real> no_z;  // empty: no allocation
+  sort_by_cell(grid, x, y, no_z, order);
 }
 
 }  // namespace flotsam

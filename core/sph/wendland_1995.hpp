@@ -1,6 +1,8 @@
-// Wendland C2 kernel in 2D (Wendland 1995, Adv. Comput. Math. 4:389), support 2h:
-//   W(q) = aD (1 - q/2)^4 (2q + 1),  aD = 7 / (4 pi h^2),  q = r/h in [0, 2].
-// gradient_factor(r) = (1/r) dW/dr, so that grad_i W_ij = gradient_factor * r_ij.
+// Wendland C2 kernel (Wendland 1995, Adv. Comput. Math. 4:389), support 2h:
+//   W(q) = aD (1 - q/2)^4 (2q + 1),  q = r/h in [0, 2],
+//   aD = 7 / (4 pi h^2) in 2D,  21 / (16 pi h^3) in 3D (both as in DualSPHysics, Crespo et al. 2015, Comput. Phys. Commun. 187:204).
+// gradient_factor(r) = (1/r) dW/dr = -5 aD / h^2 (1 - q/2)^3 in both, so that
+// grad_i W_ij = gradient_factor * r_ij.
 #pragma once
 
 #include <numbers>
@@ -12,12 +14,15 @@ namespace flotsam {
 struct WendlandC2Kernel {
   Real h = 0;           // smoothing length, m
   Real inv_h = 0;       // 1/h, 1/m
-  Real alpha = 0;       // aD, 1/m^2
-  Real grad_alpha = 0;  // -5 aD / h^2, 1/m^4
+  Real alpha = 0;       // aD, 1/m^2 (2D) or 1/m^3 (3D)
+  Real grad_alpha = 0;  // -5 aD / h^2, 1/m^4 (2D) or 1/m^5 (3D)
 
-  explicit WendlandC2Kernel(Real smoothing_length)
+  explicit WendlandC2Kernel(Real smoothing_length, int dimension = 2)
       : h(smoothing_length), inv_h(Real(1) / smoothing_length),
-        alpha(Real(7) / (Real(4) * std::numbers::pi_v<Real> * smoothing_length * smoothing_length)),
+        alpha(dimension == 3
+                  ? Real(21) / (Real(16) * std::numbers::pi_v<Real> * smoothing_length * smoothing_length *
+                                smoothing_length)
+                  : Real(7) / (Real(4) * std::numbers::pi_v<Real> * smoothing_length * smoothing_length)),
         grad_alpha(Real(-5) * alpha / (smoothing_length * smoothing_length)) {}
 
   static constexpr Real support_factor = 2;  // support radius / h

@@ -18,10 +18,10 @@ TEST(MemoryUse, ListsEveryFieldOfTheState) {
   // in core/sim/memory_use.cpp, then update the number (the checkpoint guard
   // in tests/record has the same list).
   EXPECT_EQ(field_count<State>(), 15u);
-  EXPECT_EQ(field_count<ParticleArrays>(), 8u);
-  EXPECT_EQ(field_count<IntegratorMemory>(), 5u);
-  EXPECT_EQ(field_count<FluidRates>(), 16u);
-  EXPECT_EQ(field_count<NeighbourGrid>(), 8u);
+  EXPECT_EQ(field_count<ParticleArrays>(), 11u);
+  EXPECT_EQ(field_count<IntegratorMemory>(), 7u);
+  EXPECT_EQ(field_count<FluidRates>(), 21u);
+  EXPECT_EQ(field_count<NeighbourGrid>(), 9u);
 }
 
 TEST(MemoryUse, CountsAtLeastTheParticleArrays) {

@@ -33,7 +33,7 @@ Tank lidded_fluid(std::array<Real, 2> gravity) {
   t.prm.particle_mass = 1000 * kDx * kDx;
   t.prm.sound_speed = 20;
   t.prm.eos_stiffness = 20 * 20 * 1000 / Real(7);
-  t.prm.gravity = gravity;
+  t.prm.gravity = {gravity[0], gravity[1], 0};
   auto add = [&](Real x, Real y, ParticleKind k) {
     t.p.x.push_back(x);
     t.p.y.push_back(y);
@@ -71,7 +71,7 @@ TEST(Adami2012BoundaryPressure, StillLidTakesTheFluidsPressure) {
 TEST(Adami2012BoundaryPressure, LidAcceleratingAwayTakesLessLikeGravity) {
   const Real a = 50;  // m/s^2, upwards: away from the fluid
   Tank accelerated = lidded_fluid({0, 0});
-  const auto up = [&](std::size_t) { return std::array<Real, 2>{0, a}; };
+  const auto up = [&](std::size_t) { return std::array<Real, 3>{0, a, 0}; };
   const std::vector<Real> p_accelerated = lid_pressures(accelerated, up);
   Tank pulled = lidded_fluid({0, -a});
   const std::vector<Real> p_gravity = lid_pressures(pulled, {});
@@ -84,7 +84,7 @@ TEST(Adami2012BoundaryPressure, LidAcceleratingAwayTakesLessLikeGravity) {
   }
   // Accelerating into the fluid: more.
   Tank pushed = lidded_fluid({0, 0});
-  const auto down = [&](std::size_t) { return std::array<Real, 2>{0, -a}; };
+  const auto down = [&](std::size_t) { return std::array<Real, 3>{0, -a, 0}; };
   for (Real p : lid_pressures(pushed, down)) EXPECT_GT(p, kP0 + 1000 * a * kDx * Real(0.999));
 }
 
