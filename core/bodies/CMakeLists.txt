@@ -3,6 +3,8 @@ add_library(flotsam_bodies STATIC
   body_shape.cpp
   body_motion.cpp
   prescribed_motion.cpp
+  orientation_3d.cpp
 )
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_include_directories(flotsam_bodies PUBLIC ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(flotsam_bodies PUBLIC flotsam_sph flotsam_scene flotsam_waves OpenMP::OpenMP_CXX PRIVATE flotsam_warnings)
+target_link_libraries(flotsam_bodies PUBLIC flotsam_sph flotsam_scene flotsam_waves OpenMP::OpenMP_CXX Eigen3::Eigen PRIVATE flotsam_warnings)

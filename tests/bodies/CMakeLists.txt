@@ -1,3 +1,4 @@
 flotsam_add_test(bodies_tests
   SOURCES body_shape_test.cpp body_motion_test.cpp prescribed_motion_test.cpp
+          orientation_3d_test.cpp
   LIBS flotsam_bodies)
