@@ -4,6 +4,8 @@ add_library(flotsam_bodies STATIC
   body_motion.cpp
   prescribed_motion.cpp
   orientation_3d.cpp
+  mass_properties_3d.cpp
+  rigid_motion_3d.cpp
 )
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_include_directories(flotsam_bodies PUBLIC ${PROJECT_SOURCE_DIR}/core)
