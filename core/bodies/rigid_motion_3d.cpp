@@ -229,7 +229,8 @@ void rigid_predictor_3d(const RigidBody3D& body, const RigidLoads3D& loads, cons
   const RotationFreedom f = rotation_freedom(body);
   const Vector3d p = on_free_axes(f, world_inertia(body, start.orientation) * on_free_axes(f, start.angular_velocity));
   state.orientation = torque_free_turn(body, f, start.orientation, p, 0.5 * dt);
-  state.angular_velocity = angular_velocity_at(body, f, state.orientation, p + 0.5 * dt * on_free_axes(f, loads.torque));
+  const Vector3d p_half = p + 0.5 * dt * on_free_axes(f, loads.torque);
+  state.angular_velocity = angular_velocity_at(body, f, state.orientation, p_half);
 }
 
 void rigid_corrector_3d(const RigidBody3D& body, const RigidLoads3D& loads, const Vector3d& gravity, double dt,

@@ -45,7 +45,8 @@ TEST(MassProperties3D, SampledBoxAgainstTheSolidBox) {
   EXPECT_NEAR(p.mass, mass, 1e-12 * mass);
   EXPECT_NEAR((p.centre_of_mass - centre).norm(), 0.0, 1e-12);
   const double a2 = size.x() * size.x(), b2 = size.y() * size.y(), c2 = size.z() * size.z(), h2 = dx * dx;
-  const Vector3d lattice(mass * (b2 + c2 - 2 * h2) / 12, mass * (a2 + c2 - 2 * h2) / 12, mass * (a2 + b2 - 2 * h2) / 12);
+  const Vector3d lattice(mass * (b2 + c2 - 2 * h2) / 12, mass * (a2 + c2 - 2 * h2) / 12,
+                         mass * (a2 + b2 - 2 * h2) / 12);
   const Vector3d solid(mass * (b2 + c2) / 12, mass * (a2 + c2) / 12, mass * (a2 + b2) / 12);
   const Vector3d squares(b2 + c2, a2 + c2, a2 + b2);
   for (int d = 0; d < 3; ++d) {

@@ -274,7 +274,8 @@ TEST(RigidMotion3D, HeaveOnlyMovesInZAlone) {
   s.orientation = quaternion_from_roll_pitch_yaw({5.0, -10.0, 15.0});
   const RigidState3D start = s;
   const double dt = 0.01;
-  for (int n = 0; n < 100; ++n) symplectic_step(body, [&](const RigidState3D&, double) { return f; }, kGravity, n * dt, dt, s);
+  const LoadLaw law = [&](const RigidState3D&, double) { return f; };
+  for (int n = 0; n < 100; ++n) symplectic_step(body, law, kGravity, n * dt, dt, s);
   EXPECT_EQ(s.position.x(), start.position.x());
   EXPECT_EQ(s.position.y(), start.position.y());
   EXPECT_EQ(s.orientation.coeffs(), start.orientation.coeffs());
@@ -408,7 +409,8 @@ TEST(RigidMotion3D, NothingFreeNothingMoves) {
   s.velocity = Vector3d(1.0, 0.0, 0.0);
   s.angular_velocity = Vector3d(0.0, 0.0, 1.0);
   const RigidLoads3D f{Vector3d(1e3, 1e3, 1e3), Vector3d(1e3, 1e3, 1e3)};
-  for (int n = 0; n < 10; ++n) symplectic_step(body, [&](const RigidState3D&, double) { return f; }, kGravity, 0.0, 0.1, s);
+  const LoadLaw law = [&](const RigidState3D&, double) { return f; };
+  for (int n = 0; n < 10; ++n) symplectic_step(body, law, kGravity, 0.1 * n, 0.1, s);
   EXPECT_NEAR((s.position - Vector3d(1.0, 0.0, 0.0)).norm(), 0.0, 1e-14);
   EXPECT_EQ(s.orientation.coeffs(), Quaterniond::Identity().coeffs());
   EXPECT_EQ(s.angular_velocity, Vector3d::Zero());
