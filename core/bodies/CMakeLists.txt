@@ -1,8 +1,20 @@
 # flotsam_bodies: rigid-body shapes, their boundary particles, their motion and moorings.
+# flotsam_mesh: closed triangle meshes from STL files (3D hulls): reader,
+# mass properties, point queries, boundary particles. Its own library so the
+# STL fuzz target gets coverage feedback from it alone (CMakeLists.txt).
+add_library(flotsam_mesh STATIC
+  stl_mesh.cpp
+  mesh_mass_properties.cpp
+  mesh_query.cpp
+  mesh_particles.cpp
+)
+target_include_directories(flotsam_mesh PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(flotsam_mesh PUBLIC OpenMP::OpenMP_CXX PRIVATE flotsam_warnings)
+
 add_library(flotsam_bodies STATIC
   body_shape.cpp
   body_motion.cpp
   prescribed_motion.cpp
 )
 target_include_directories(flotsam_bodies PUBLIC ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(flotsam_bodies PUBLIC flotsam_sph flotsam_scene flotsam_waves OpenMP::OpenMP_CXX PRIVATE flotsam_warnings)
+target_link_libraries(flotsam_bodies PUBLIC flotsam_mesh flotsam_sph flotsam_scene flotsam_waves OpenMP::OpenMP_CXX PRIVATE flotsam_warnings)
