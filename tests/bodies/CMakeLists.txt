@@ -1,3 +1,3 @@
 flotsam_add_test(bodies_tests
-  SOURCES body_shape_test.cpp body_motion_test.cpp prescribed_motion_test.cpp
+  SOURCES body_shape_test.cpp body_motion_test.cpp prescribed_motion_test.cpp stl_mesh_test.cpp
   LIBS flotsam_bodies)
