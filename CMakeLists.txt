@@ -43,9 +43,9 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 add_subdirectory(core)
 if(FLOTSAM_BUILD_FUZZ)
   # Coverage feedback for libFuzzer in the code the fuzz targets exercise
-  # (the case loader, the run.h5 reader) and nowhere else: the unit tests of
+  # (the case loader, the STL reader, the run.h5 reader) and nowhere else: the unit tests of
   # a shared ASan build keep their speed. The targets add -fsanitize=fuzzer.
-  foreach(fuzzed IN ITEMS flotsam_scene flotsam_record)
+  foreach(fuzzed IN ITEMS flotsam_scene flotsam_mesh flotsam_record)
     if(TARGET ${fuzzed})
       target_compile_options(${fuzzed} PRIVATE -fsanitize=fuzzer-no-link)
     endif()

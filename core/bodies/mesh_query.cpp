@@ -126,7 +126,8 @@ MeshQuery::MeshQuery(TriangleMesh mesh) : mesh_(std::move(mesh)) {
 
 int MeshQuery::cell_of(double x, int axis) const {
   const double f = std::floor((x - lower_[axis]) / cell_size_[axis]);
-  return static_cast<int>(std::clamp(f, 0.0, static_cast<double>(cells_[axis] - 1)));
+  if (!(f > 0)) return 0;  // below the grid, or NaN
+  return f >= cells_[axis] - 1 ? cells_[axis] - 1 : static_cast<int>(f);
 }
 
 double MeshQuery::distance(const Vec3d& point, double within) const {

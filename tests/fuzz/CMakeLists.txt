@@ -1,5 +1,5 @@
-# libFuzzer targets (FLOTSAM_BUILD_FUZZ, clang): the case parser and the
-# run.h5 reader. Seed corpora in corpus/<target>/; scripts/fuzz.sh runs them
+# libFuzzer targets (FLOTSAM_BUILD_FUZZ, clang): the case parser, the STL
+# reader and the run.h5 reader. Seed corpora in corpus/<target>/; scripts/fuzz.sh runs them
 # for a bounded time (CI: scripts/test.sh); docs/reliability.md, "Fuzzing".
 # Each target is also a ctest (label fuzz) that runs its seed corpus and the
 # inputs of earlier findings (regressions/<target>/) once.
@@ -24,6 +24,10 @@ endfunction()
 flotsam_add_fuzzer(fuzz_case_parser
   SOURCES case_parser_fuzz.cpp
   LIBS flotsam_scene)
+
+flotsam_add_fuzzer(fuzz_stl_reader
+  SOURCES stl_reader_fuzz.cpp
+  LIBS flotsam_mesh)
 
 if(FLOTSAM_BUILD_RECORD)
   find_package(HDF5 REQUIRED COMPONENTS C)
