@@ -384,5 +384,18 @@ TEST_F(StlMesh, SphereShellIsQuickAndHasTheShellsVolume) {
 #endif
 }
 
+TEST(StlSampleMeshes, CommittedMeshesReadWithTheirVolumes) {
+  // cases/meshes/, written by scripts/make_meshes.py
+  const fs::path dir = fs::path(FLOTSAM_SOURCE_DIR) / "cases" / "meshes";
+  const MeshMassProperties box = mesh_mass_properties(read_stl(dir / "box-hull.stl"));
+  EXPECT_NEAR(box.volume, 1.0 * 0.6 * 0.4, 1e-9);
+  EXPECT_NEAR(box.inertia[2][2], 0.24 * (1.0 + 0.36) / 12, 1e-9);
+  const TriangleMesh sphere = read_stl(dir / "sphere.stl");
+  EXPECT_EQ(sphere.triangles.size(), 320u);
+  const double v = mesh_mass_properties(sphere).volume, ball = 4.0 / 3 * std::numbers::pi * std::pow(0.15, 3);
+  EXPECT_LT(v, ball);
+  EXPECT_GT(v, 0.947 * ball);  // two subdivisions: it holds the ball of 0.982 R (its nearest face), 0.9477 of the volume; measured 0.966
+}
+
 }  // namespace
 }  // namespace flotsam
