@@ -3,7 +3,11 @@
 # committed seed corpus, and prints the executions of each.
 #   bash scripts/fuzz.sh BUILD_DIR SECONDS [TARGET...]
 # BUILD_DIR: a build of the asan or fuzz preset (build/asan in CI); TARGET:
-# fuzz_case_parser, fuzz_run_reader (default: both). Seed 1, so a run repeats
+# fuzz_case_parser, fuzz_run_reader, fuzz_stl_reader. Targets run two at a
+# time (one core each; CI has two), in the order given, each for SECONDS.
+# Default: all three, the first two at once for SECONDS, then the STL reader
+# for SECONDS/2 (fast: small inputs), so CI's 60 s take about 90 s of wall
+# time rather than 120. Seed 1, so a run repeats
 # the previous one's inputs up to where it stops. New inputs go to a scratch
 # corpus (BUILD_DIR/fuzz/TARGET/corpus, kept between runs: pass it to the next
 # run to go on from there), never into tests/fuzz/corpus. A crash, a sanitizer
@@ -21,7 +25,14 @@ BUILD="$(cd "$1" && pwd)"
 SECONDS_EACH="$2"
 shift 2
 TARGETS=("$@")
-((${#TARGETS[@]})) || TARGETS=(fuzz_case_parser fuzz_run_reader)
+declare -A SECS=()  # each target's seconds
+if ((${#TARGETS[@]})); then
+  for t in "${TARGETS[@]}"; do SECS[$t]="$SECONDS_EACH"; done
+else
+  TARGETS=(fuzz_case_parser fuzz_run_reader fuzz_stl_reader)
+  SECS=([fuzz_case_parser]="$SECONDS_EACH" [fuzz_run_reader]="$SECONDS_EACH"
+        [fuzz_stl_reader]="$(( (SECONDS_EACH + 1) / 2 ))")
+fi
 
 # LeakSanitizer: HDF5 1.10.8's own leaks on damaged object headers are
 # suppressed (tests/fuzz/lsan.supp; matching them needs the slow unwinder).
@@ -36,7 +47,7 @@ exe_of() { echo "$BUILD/tests/fuzz/$1"; }
 seeds_of() { echo "$ROOT/tests/fuzz/corpus/$1"; }
 work_of() { echo "$BUILD/fuzz/$1"; }
 
-# The targets run at the same time (one core each; CI has two), then report.
+# Every target built and seeded before any starts.
 for t in "${TARGETS[@]}"; do
   exe="$(exe_of "$t")"
   seeds="$(seeds_of "$t")"
@@ -44,13 +55,25 @@ for t in "${TARGETS[@]}"; do
   [[ -d "$seeds" ]] || { echo "fuzz: no seed corpus $seeds" >&2; exit 1; }
 done
 declare -A PIDS=()
-for t in "${TARGETS[@]}"; do
+start() {
+  local t="$1" work
   work="$(work_of "$t")"
   mkdir -p "$work/corpus"
-  "$(exe_of "$t")" -seed=1 -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 \
+  "$(exe_of "$t")" -seed=1 -max_total_time="${SECS[$t]}" -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$work/" "$work/corpus" "$(seeds_of "$t")" \
     >"$work/fuzz.log" 2>&1 &
   PIDS[$t]=$!
+}
+declare -A RCS=()
+# Two at a time: start a wave, wait for it, then the next
+for ((i = 0; i < ${#TARGETS[@]}; i += 2)); do
+  wave=("${TARGETS[@]:i:2}")
+  for t in "${wave[@]}"; do start "$t"; done
+  for t in "${wave[@]}"; do
+    rc=0
+    wait "${PIDS[$t]}" || rc=$?
+    RCS[$t]=$rc
+  done
 done
 
 status=0
@@ -58,14 +81,13 @@ for t in "${TARGETS[@]}"; do
   work="$(work_of "$t")"
   seeds="$(seeds_of "$t")"
   log="$work/fuzz.log"
-  rc=0
-  wait "${PIDS[$t]}" || rc=$?
+  rc="${RCS[$t]}"
   execs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)"
   rate="$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)"
   inputs="$(find "$work/corpus" -type f | wc -l)"
   if [[ $rc -eq 0 ]]; then
     printf 'fuzz: %-17s %8s executions in %s s (%s/s), %s seeds, %s new inputs, no findings\n' \
-      "$t" "${execs:-?}" "$SECONDS_EACH" "${rate:-?}" "$(find "$seeds" -type f | wc -l)" "$inputs"
+      "$t" "${execs:-?}" "${SECS[$t]}" "${rate:-?}" "$(find "$seeds" -type f | wc -l)" "$inputs"
   else
     status=1
     echo "fuzz: $t FAILED (exit $rc) after ${execs:-?} executions; the input: $(ls "$work" | grep -E '^(crash|leak|timeout|oom|slow-unit)-' | sed "s|^|$work/|" | tr '\n' ' ')"

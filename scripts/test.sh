@@ -5,7 +5,8 @@
 # Then the robustness stages (docs/reliability.md), each in its own build folder:
 #   - asan (build/asan, clang): the unit tests under AddressSanitizer + UBSan,
 #     and each fuzz target over its seed corpus; the same build's libFuzzer
-#     targets then fuzz for FLOTSAM_FUZZ_SECONDS each (default 60; seed 1),
+#     targets then fuzz for FLOTSAM_FUZZ_SECONDS each (default 60; seed 1;
+#     the case parser and run reader at once, then the STL reader for half),
 #   - tsan (build/tsan): the session/worker tests under ThreadSanitizer.
 # FLOTSAM_SANITIZERS=0 leaves them out (the ci stages only).
 # Extra arguments go to the main ctest run only, e.g.: bash scripts/test.sh -R sph
@@ -39,7 +40,7 @@ if [[ "${FLOTSAM_SANITIZERS:-1}" != 0 ]]; then
   stage "asan: configure" cmake --preset asan
   stage "asan: build (+ fuzz targets)" cmake --build --preset asan -j"$(nproc)"
   stage "asan: unit tests, seeds" ctest --preset asan
-  stage "fuzz: 2 targets" bash scripts/fuzz.sh build/asan "${FLOTSAM_FUZZ_SECONDS:-60}"
+  stage "fuzz: 3 targets" bash scripts/fuzz.sh build/asan "${FLOTSAM_FUZZ_SECONDS:-60}"
   stage "tsan: configure" cmake --preset tsan
   stage "tsan: build" cmake --build --preset tsan -j"$(nproc)"
   stage "tsan: session tests" ctest --preset tsan
