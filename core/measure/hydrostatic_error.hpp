@@ -11,7 +11,8 @@
 // Phys. 110:399; sph/tait_eos.hpp) and the hydrostatic balance
 // dp/dy = -rho(p) g with p(H) = 0, integrated in closed form:
 //   (1 + p/B)^((gamma-1)/gamma) = 1 + (gamma-1)/gamma rho0 g (H - y) / B.
-// The line runs from one spacing above the floor to 3 spacings below the
+// In 3D the line is vertical (z) at (x, y), and H is the volume over the
+// tank's horizontal area. The line runs from one spacing above the floor to 3 spacings below the
 // level at rest density, every spacing (the top 3 dx, where the kernel
 // support is cut by the surface, are left out).
 #pragma once
@@ -43,15 +44,17 @@ std::vector<double> hydrostatic_sample_times(double end_time);
 
 struct HydrostaticOptions {
   double x = 0.0;           // the vertical line, m (the tank's centre line)
+  double y = 0.0;           // 3D: the line's y, m
   double tank_width = 0.0;  // m
+  double tank_breadth = 1.0;  // 3D: the tank's extent along y, m (2D: per metre of width)
   double spacing = 0.0;     // dx, m
-  double rest_level = 0.0;  // level of the water at rest density, m (fluid count x m / rho0 / width)
+  double rest_level = 0.0;  // level of the water at rest density, m (fluid count x m / rho0 / width [/ breadth])
   TaitColumn fluid;
   InterpolationOptions interpolation;
 };
 
 struct HydrostaticRow {
-  double y = 0, pressure = 0, exact = 0, relative_error = 0;  // m, Pa, Pa, -
+  double y = 0, pressure = 0, exact = 0, relative_error = 0;  // height (y in 2D, z in 3D) m, Pa, Pa, -
 };
 
 struct HydrostaticResult {
@@ -67,11 +70,13 @@ class HydrostaticProfile {
   void add(const Snapshot& snap);
   std::size_t samples() const { return samples_; }
   HydrostaticResult result() const;  // needs at least one sample
-  const std::vector<std::array<double, 2>>& points() const { return points_; }
+  // The line's points (x, height, 0) in 2D, (x, y, height) in 3D.
+  const std::vector<std::array<double, 3>>& points() const { return points_; }
 
  private:
   HydrostaticOptions o_;
-  std::vector<std::array<double, 2>> points_;
+  std::vector<std::array<double, 3>> points_;
+  int dimension_ = 0;  // of the snapshots, from the first one
   std::vector<double> pressure_sum_;
   double level_sum_ = 0.0;
   std::size_t samples_ = 0;

@@ -14,10 +14,14 @@ namespace flotsam {
 struct InterpolationOptions {
   KernelType kernel = KernelType::wendland;
   double smoothing_length = 0.0;  // h, m
-  double particle_mass = 0.0;     // kg per metre
+  double particle_mass = 0.0;     // kg per metre (2D), kg (3D)
 };
 
 // Pressure at each point, Pa; NaN where no fluid particle is within the support.
+// Points (x, y, z) in 3D; z is ignored for a 2D snapshot.
+std::vector<double> interpolate_pressure_xyz(const Snapshot& snap, const std::vector<std::array<double, 3>>& points,
+                                         const InterpolationOptions& options);
+// 2D points (x, y).
 std::vector<double> interpolate_pressure(const Snapshot& snap, const std::vector<std::array<double, 2>>& points,
                                          const InterpolationOptions& options);
 

@@ -9,13 +9,16 @@ namespace flotsam {
 
 double surge_front(const Snapshot& snap, double spacing, SurgeFrontOptions o) {
   const double band = o.band > 0 ? o.band : 3.0 * spacing;
-  // Fluid particles in the floor band, furthest first.
-  struct Point { double x, y; };
+  // Fluid particles in the floor band, furthest first (the vertical is y in
+  // 2D, z in 3D; across is y in 3D).
+  const bool three_d = snap.dimension == 3;
+  struct Point { double x, up, across; };
   std::vector<Point> sheet;
   for (std::size_t i = 0; i < snap.size(); ++i) {
     if (snap.kind[i] != static_cast<std::uint8_t>(ParticleKind::fluid)) continue;
-    if (snap.y[i] - o.floor_y > band) continue;
-    sheet.push_back({snap.x[i], snap.y[i]});
+    const double up = three_d ? snap.z[i] : snap.y[i];
+    if (up - o.floor_y > band) continue;
+    sheet.push_back({snap.x[i], up, three_d ? double(snap.y[i]) : 0.0});
   }
   std::sort(sheet.begin(), sheet.end(), [](const Point& a, const Point& b) { return a.x > b.x; });
   const double r2 = (1.5 * spacing) * (1.5 * spacing);
@@ -24,8 +27,9 @@ double surge_front(const Snapshot& snap, double spacing, SurgeFrontOptions o) {
     int neighbours = 0;
     for (std::size_t j = k > 64 ? k - 64 : 0; j < sheet.size() && j < k + 64; ++j) {
       if (j == k) continue;
-      const double dx = sheet[j].x - sheet[k].x, dy = sheet[j].y - sheet[k].y;
-      if (dx * dx + dy * dy <= r2) ++neighbours;
+      const double dx = sheet[j].x - sheet[k].x, dy = sheet[j].up - sheet[k].up;
+      const double da = sheet[j].across - sheet[k].across;
+      if (dx * dx + dy * dy + da * da <= r2) ++neighbours;
     }
     if (neighbours >= o.min_neighbours) return sheet[k].x - o.back_wall_x;
   }

@@ -9,27 +9,36 @@ namespace flotsam {
 
 void set_hydrostatic_density(const Scene& scene, const WaterLattice& lattice, const TaitEos& eos,
                              ParticleArrays& p) {
-  const double g = -scene.fluid.gravity[1];
+  // The vertical is the last direction: y in 2D, z in 3D.
+  const int up = p.dimension - 1;
+  const double g = -scene.fluid.gravity[up];
   if (g <= 0) return;  // no downward gravity: uniform rest density
-  const double dx = lattice.column;  // bins one lattice column wide
+  std::vector<Real>& height = *p.position(up);
+  // Bins one lattice column wide along x (and one layer deep along y in 3D).
+  const double dx = lattice.column, dy = lattice.depth;
   const int columns = std::max(1, static_cast<int>(std::ceil(scene.tank.size[0] / dx)));
-  auto column_of = [&](Real x) {
-    return std::clamp(static_cast<int>(std::floor(x / dx)), 0, columns - 1);
+  const int layers = p.dimension == 3 ? std::max(1, static_cast<int>(std::ceil(scene.tank.size[1] / dy))) : 1;
+  auto column_of = [&](std::size_t i) {
+    const int cx = std::clamp(static_cast<int>(std::floor(p.x[i] / dx)), 0, columns - 1);
+    if (p.dimension != 3) return static_cast<std::size_t>(cx);
+    const int cy = std::clamp(static_cast<int>(std::floor(p.y[i] / dy)), 0, layers - 1);
+    return static_cast<std::size_t>(cy) * static_cast<std::size_t>(columns) + static_cast<std::size_t>(cx);
   };
+  const std::size_t bins = static_cast<std::size_t>(columns) * static_cast<std::size_t>(layers);
 
   // Top of the water in each lattice column (-inf where there is none).
-  std::vector<double> top(static_cast<std::size_t>(columns), -1e300);
+  std::vector<double> top(bins, -1e300);
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != ParticleKind::fluid) continue;
-    double& t = top[static_cast<std::size_t>(column_of(p.x[i]))];
-    t = std::max(t, static_cast<double>(p.y[i]) + 0.5 * lattice.row);
+    double& t = top[column_of(i)];
+    t = std::max(t, static_cast<double>(height[i]) + 0.5 * lattice.row);
   }
   // Bottom of the water in each lattice column (the lowest water particle less half a row).
-  std::vector<double> bottom(static_cast<std::size_t>(columns), 1e300);
+  std::vector<double> bottom(bins, 1e300);
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != ParticleKind::fluid) continue;
-    double& b = bottom[static_cast<std::size_t>(column_of(p.x[i]))];
-    b = std::min(b, static_cast<double>(p.y[i]) - 0.5 * lattice.row);
+    double& b = bottom[column_of(i)];
+    b = std::min(b, static_cast<double>(height[i]) - 0.5 * lattice.row);
   }
   // Columns without water (e.g. beside a dam-break column) keep -inf.
   const double rho0 = eos.rest_density;
@@ -37,18 +46,18 @@ void set_hydrostatic_density(const Scene& scene, const WaterLattice& lattice, co
     return static_cast<double>(eos.density(eos.background + static_cast<Real>(rho0 * g * depth)));
   };
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const auto column = static_cast<std::size_t>(column_of(p.x[i]));
-    const double y = p.y[i], depth = top[column] - y;
+    const std::size_t column = column_of(i);
+    const double y = height[i], depth = top[column] - y;
     if (depth <= 0) continue;
     p.density[i] = static_cast<Real>(density_at_depth(depth));
     if (p.kind[i] != ParticleKind::fluid) continue;
     // Compress the column as the water is compressed: a particle of mass
-    // rho0 dx^2 at density rho fills dx^2 rho0 / rho, so the water below it
-    // is shorter by int_bottom^y (1 - rho0 / rho) ds (Simpson's rule; depth
-    // measured on the uncompressed lattice, which keeps the mass above each
-    // particle, hence its hydrostatic pressure, exact). Without this the
-    // column starts rho0 g H / (2 K) too tall, falls, and its acoustic ringing
-    // disorders the lattice.
+    // rho0 dx^2 (dx^3) at density rho fills dx^2 rho0 / rho, so the water
+    // below it is shorter by int_bottom^y (1 - rho0 / rho) ds (Simpson's
+    // rule; depth measured on the uncompressed lattice, which keeps the mass
+    // above each particle, hence its hydrostatic pressure, exact). Without
+    // this the column starts rho0 g H / (2 K) too tall, falls, and its
+    // acoustic ringing disorders the lattice.
     const double a = bottom[column], b = y;
     if (!(b > a)) continue;
     auto shrink = [&](double s) { return 1.0 - rho0 / density_at_depth(top[column] - s); };
@@ -56,7 +65,7 @@ void set_hydrostatic_density(const Scene& scene, const WaterLattice& lattice, co
     const double step = (b - a) / kIntervals;
     double sum = shrink(a) + shrink(b);
     for (int k = 1; k < kIntervals; ++k) sum += (k % 2 ? 4.0 : 2.0) * shrink(a + k * step);
-    p.y[i] = static_cast<Real>(y - sum * step / 3.0);
+    height[i] = static_cast<Real>(y - sum * step / 3.0);
   }
 }
 
