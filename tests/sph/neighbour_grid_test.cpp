@@ -1,4 +1,4 @@
-// The cell grid finds exactly the pairs a brute-force search finds, with and
+// The cell grid (2D and 3D) finds exactly the pairs a brute-force search finds, with and
 // without periodic wrapping, and the sort is stable.
 #include <gtest/gtest.h>
 
@@ -154,6 +154,145 @@ TEST_P(GridSpan, TwoCellsVisitTheUnionOfTheirBlocksOnce) {
 INSTANTIATE_TEST_SUITE_P(Periodicity, GridSpan,
                          ::testing::Values(std::array<bool, 2>{false, false}, std::array<bool, 2>{true, false},
                                            std::array<bool, 2>{false, true}, std::array<bool, 2>{true, true}));
+
+// 3D (sph/neighbour_grid.hpp: cells x fastest, then y, then z; a 3 x 3 x 3 block).
+
+// Pairs within `radius` found through a 3D grid, as (original index, original index).
+std::set<Pair> grid_pairs_3d(NeighbourGrid& g, const std::vector<Real>& x, const std::vector<Real>& y,
+                             const std::vector<Real>& z, Real radius) {
+  std::vector<std::uint32_t> order;
+  sort_by_cell(g, x, y, z, order);
+  const std::size_t n = x.size();
+  std::vector<Real> sx(n), sy(n), sz(n);
+  for (std::size_t k = 0; k < n; ++k) { sx[k] = x[order[k]]; sy[k] = y[order[k]]; sz[k] = z[order[k]]; }
+  std::set<Pair> pairs;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    for_each_neighbour_run<3>(g, g.cell_of[i], [&](std::uint32_t b, std::uint32_t e, Real shx, Real shy, Real shz) {
+      for (std::uint32_t j = b; j < e; ++j) {
+        if (j == i) continue;
+        const Real dx = sx[i] - (sx[j] + shx), dy = sy[i] - (sy[j] + shy), dz = sz[i] - (sz[j] + shz);
+        if (dx * dx + dy * dy + dz * dz < radius * radius) pairs.insert({order[i], order[j]});
+      }
+    });
+  }
+  return pairs;
+}
+
+// Brute force over all pairs, with the minimum image in periodic directions.
+std::set<Pair> brute_pairs_3d(const std::vector<Real>& x, const std::vector<Real>& y, const std::vector<Real>& z,
+                              Real radius, std::array<bool, 3> periodic, std::array<Real, 3> period) {
+  std::set<Pair> pairs;
+  const std::vector<Real>* c[3] = {&x, &y, &z};
+  for (std::uint32_t i = 0; i < x.size(); ++i)
+    for (std::uint32_t j = 0; j < x.size(); ++j) {
+      if (i == j) continue;
+      Real r2 = 0;
+      for (int d = 0; d < 3; ++d) {
+        Real dd = (*c[d])[i] - (*c[d])[j];
+        if (periodic[d]) dd -= period[d] * std::round(dd / period[d]);
+        r2 += dd * dd;
+      }
+      if (r2 < radius * radius) pairs.insert({i, j});
+    }
+  return pairs;
+}
+
+// n random points in [0, 1] x [0, 0.6] x [0, 0.45].
+void random_points_3d(std::size_t n, unsigned seed, std::vector<Real>& x, std::vector<Real>& y,
+                      std::vector<Real>& z) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> ux(0.0, 1.0), uy(0.0, 0.6), uz(0.0, 0.45);
+  x.resize(n); y.resize(n); z.resize(n);
+  for (std::size_t i = 0; i < n; ++i) { x[i] = ux(rng); y[i] = uy(rng); z[i] = uz(rng); }
+}
+
+// Every combination of periodic x, y, z.
+const auto kPeriodic3 = ::testing::Values(
+    std::array<bool, 3>{false, false, false}, std::array<bool, 3>{true, false, false},
+    std::array<bool, 3>{false, true, false}, std::array<bool, 3>{false, false, true},
+    std::array<bool, 3>{true, true, false}, std::array<bool, 3>{true, false, true},
+    std::array<bool, 3>{false, true, true}, std::array<bool, 3>{true, true, true});
+
+// The 3D grid finds exactly the brute-force pairs, for each periodicity
+// (7 x 4 x 3 cells at radius 0.14; 14 x 8 x 6 at 0.07). Fails if a layer of
+// the 3 x 3 x 3 block is missed, a z wrap has the wrong shift, or a cell's
+// index mixes up y and z. At radius 0.14 z is 3 cells deep (0.45 / 0.14 =
+// 3.2), the smallest periodic grid, where a wrap reaches the far layer.
+class GridPairs3D : public ::testing::TestWithParam<std::array<bool, 3>> {};
+
+TEST_P(GridPairs3D, MatchBruteForce) {
+  const std::array<bool, 3> periodic = GetParam();
+  std::vector<Real> x, y, z;
+  random_points_3d(1500, 13, x, y, z);
+  for (const Real radius : {Real(0.07), Real(0.14)}) {
+    NeighbourGrid g;
+    ASSERT_TRUE(configure_grid(g, 3, {0.0, 0.0, 0.0}, {1.0, 0.6, 0.45}, radius, periodic));
+    const auto a = grid_pairs_3d(g, x, y, z, radius);
+    const auto b = brute_pairs_3d(x, y, z, radius, periodic, {1.0, 0.6, 0.45});
+    EXPECT_GT(b.size(), 5000u);
+    EXPECT_EQ(a, b) << "radius " << radius;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Periodicity, GridPairs3D, kPeriodic3);
+
+// The 3D sort is by cell, x fastest, then y, then z, and stable (equal cells
+// keep the input order). Fails if z is ignored or the numbering differs.
+TEST(NeighbourGrid, SortIsStableAndByCell3D) {
+  NeighbourGrid g;
+  ASSERT_TRUE(configure_grid(g, 3, {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0}, 0.25, {false, false, false}));
+  ASSERT_EQ(g.cells, (std::array<int, 3>{4, 4, 4}));
+  // Cells: 0: (0.1, 0.1, 0.9) -> 48; 1, 2: (0.1, 0.1, 0.1) -> 0; 3: (0.9, 0.1, 0.1) -> 3;
+  // 4: (0.1, 0.9, 0.1) -> 12; 5: (0.1, 0.1, 0.6) -> 32; 6: (0.1, 0.1, 0.1) -> 0.
+  std::vector<Real> x{0.1, 0.1, 0.1, 0.9, 0.1, 0.1, 0.1}, y{0.1, 0.1, 0.1, 0.1, 0.9, 0.1, 0.1};
+  std::vector<Real> z{0.9, 0.1, 0.1, 0.1, 0.1, 0.6, 0.1};
+  std::vector<std::uint32_t> order;
+  sort_by_cell(g, x, y, z, order);
+  EXPECT_EQ(order, (std::vector<std::uint32_t>{1, 2, 6, 3, 4, 5, 0}));
+  EXPECT_EQ(g.cell_of, (std::vector<std::uint32_t>{0, 0, 0, 3, 12, 32, 48}));
+  EXPECT_EQ(g.cell_start.back(), 7u);
+  EXPECT_EQ(g.cell_start[1], 3u);
+}
+
+// A span of two neighbouring cells (the interaction's blocks) in 3D visits
+// each particle of the union of the two 3 x 3 x 3 blocks once, with the same
+// shifts. Fails if a two-cell span wraps in x incorrectly or drops a layer.
+class GridSpan3D : public ::testing::TestWithParam<std::array<bool, 3>> {};
+
+TEST_P(GridSpan3D, TwoCellsVisitTheUnionOfTheirBlocksOnce) {
+  const std::array<bool, 3> periodic = GetParam();
+  std::vector<Real> x, y, z;
+  random_points_3d(800, 17, x, y, z);
+  NeighbourGrid g;
+  ASSERT_TRUE(configure_grid(g, 3, {0.0, 0.0, 0.0}, {1.0, 0.6, 0.45}, 0.15, periodic));  // 6 x 4 x 3 cells
+  std::vector<std::uint32_t> order;
+  sort_by_cell(g, x, y, z, order);
+  using Visit = std::tuple<std::uint32_t, Real, Real, Real>;  // particle, shifts
+  auto visits = [&](std::uint32_t first, std::uint32_t last) {
+    std::vector<Visit> v;
+    for_each_neighbour_run<3>(g, first, last, [&](std::uint32_t b, std::uint32_t e, Real shx, Real shy, Real shz) {
+      for (std::uint32_t j = b; j < e; ++j) v.emplace_back(j, shx, shy, shz);
+    });
+    return v;
+  };
+  int spans = 0;
+  for (int cz = 0; cz < g.cells[2]; ++cz)
+    for (int cy = 0; cy < g.cells[1]; ++cy)
+      for (int cx = 0; cx + 1 < g.cells[0]; ++cx) {
+        const auto c = static_cast<std::uint32_t>((cz * g.cells[1] + cy) * g.cells[0] + cx);
+        const std::vector<Visit> span = visits(c, c + 1);
+        const std::set<Visit> unique(span.begin(), span.end());
+        EXPECT_EQ(unique.size(), span.size()) << "cell " << c << " seen twice";
+        std::set<Visit> both;
+        for (const Visit& v : visits(c, c)) both.insert(v);
+        for (const Visit& v : visits(c + 1, c + 1)) both.insert(v);
+        EXPECT_EQ(unique, both) << "cells " << c << ", " << c + 1;
+        ++spans;
+      }
+  EXPECT_EQ(spans, 60);
+}
+
+INSTANTIATE_TEST_SUITE_P(Periodicity, GridSpan3D, kPeriodic3);
 
 }  // namespace
 }  // namespace flotsam
