@@ -1,4 +1,9 @@
 flotsam_add_test(sph_tests
   SOURCES kernels_test.cpp neighbour_grid_test.cpp shifting_test.cpp tait_eos_test.cpp adami_2012_boundary_pressure_test.cpp
-          fourtakas_2019_test.cpp
+          fourtakas_2019_test.cpp fluid_forces_test.cpp
   LIBS flotsam_sph)
+# The interaction's tests pick their tolerance by the pair loop's type (float
+# where FLOTSAM_FLOAT_PAIRS is on and the scene allows it; core/sph/CMakeLists.txt).
+if(FLOTSAM_FLOAT_PAIRS)
+  target_compile_definitions(sph_tests PRIVATE FLOTSAM_TEST_FLOAT_PAIRS=1)
+endif()

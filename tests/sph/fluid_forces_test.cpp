@@ -1,0 +1,499 @@
+// The interaction (sph/fluid_forces.hpp) against a straightforward O(n^2)
+// reference written here from the equations its headers cite:
+//   continuity (Monaghan 1992):     d rho_i/dt = sum_j m v_ij . grad_i W_ij
+//   density diffusion, fluid-fluid (Molteni & Colagrossi 2009; hydrostatic
+//   part removed after Fourtakas et al. 2019, sph/fourtakas_2019.hpp):
+//     + delta h c0 sum_j 2 (rho_j - rho_i - rho^H_ji) r_ji . grad_i W_ij / (r^2 + eta^2) V_j
+//   momentum (Monaghan 1992 symmetric pressure, artificial viscosity):
+//     dv_i/dt = -sum_j m (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij + g
+//   or laminar (Lo & Shao 2002) + SPS (Dalrymple & Rogers 2006) in place of Pi:
+//     + sum_j m 4 nu r_ij . grad_i W_ij / ((rho_i + rho_j)(r^2 + eta^2)) v_ij
+//     + sum_j m (T_i/rho_i + T_j/rho_j) . grad_i W_ij,
+// with grad_i W_ij = F(r) r_ij, eta^2 = 0.01 h^2, pairs within 2h, no
+// boundary-boundary pairs; walls get no acceleration, body particles the
+// fluid's force per mass (no gravity). Each in 2D and 3D, for a jittered
+// particle set (fluid, a floor of wall particles and a cluster of body
+// particles) with random velocities and densities, every kernel, viscosity
+// model and diffusion model, and every combination of periodic directions;
+// then the symmetry properties of the 3D pair terms.
+//
+// Tolerances, relative to the sum of the absolute values of the terms a
+// particle's rate is made of (so rounding, not the size of a cancelling
+// sum, sets them):
+//   double pair loop: 1e-13 (the reference sums the same terms in another
+//     order: some 70 terms of double rounding; measured at most 8e-16);
+//   float pair loop (FLOTSAM_FLOAT_PAIRS builds, the default: artificial
+//     viscosity and no background pressure; fluid_interaction.hpp): 1e-5
+//     (measured at most 1.0e-6).
+//     The loop takes positions, velocities and rho - rho0 in float: r_ij is
+//     the difference of two coordinates rounded to 2^-24 of 0.1 m, 1e-6 of
+//     the 0.01 m spacing; every term carries that relative error and they
+//     add up over some 70 neighbours.
+// Each case also checks that every group of terms (continuity, diffusion,
+// pressure, viscosity, SPS, gravity) contributes more than 100 times the
+// tolerance somewhere, so a wrong or missing term cannot hide in it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "sph/fluid_forces.hpp"
+#include "sph/monaghan_lattanzio_1985.hpp"
+#include "sph/wendland_1995.hpp"
+#include "support/sort_particles.hpp"
+
+#ifndef FLOTSAM_TEST_FLOAT_PAIRS
+#define FLOTSAM_TEST_FLOAT_PAIRS 0
+#endif
+
+namespace flotsam {
+namespace {
+
+constexpr Real kDx = Real(0.01);
+constexpr Real kRho0 = 1000, kC0 = 20, kGamma = 7;
+constexpr double kDoubleTolerance = 1e-13;
+constexpr double kFloatTolerance = 1e-5;
+
+struct Case {
+  int dimension = 3;
+  KernelType kernel = KernelType::wendland;
+  ViscosityModel viscosity = ViscosityModel::artificial;
+  DiffusionModel diffusion = DiffusionModel::fourtakas;
+  std::array<bool, 3> periodic{false, false, false};
+  Real background = 0;  // p_b: 0 lets the artificial viscosity take the float pair loop
+};
+
+// Whether the interaction computes this case's pair terms in float
+// (fluid_interaction.hpp, compute()).
+bool float_pairs(const Case& c) {
+  return FLOTSAM_TEST_FLOAT_PAIRS && c.viscosity == ViscosityModel::artificial && c.background == 0;
+}
+
+struct Scene {
+  Case c;
+  FluidParameters prm;
+  ParticleArrays p;
+  NeighbourGrid grid;
+  Real side = 0;  // the box [0, side]^D, m (the period in periodic directions)
+};
+
+FluidParameters parameters(const Case& c) {
+  FluidParameters prm;
+  prm.dimension = c.dimension;
+  prm.kernel = c.kernel;
+  prm.viscosity = c.viscosity;
+  prm.diffusion = c.diffusion;
+  prm.smoothing_length = Real(1.3) * kDx;
+  prm.spacing = kDx;
+  prm.particle_mass = c.dimension == 3 ? kRho0 * kDx * kDx * kDx : kRho0 * kDx * kDx;
+  prm.sound_speed = kC0;
+  prm.rest_density = kRho0;
+  prm.eos_gamma = kGamma;
+  prm.eos_stiffness = kC0 * kC0 * kRho0 / kGamma;
+  prm.background_pressure = c.background;
+  prm.alpha = 1;
+  prm.nu = Real(1e-3);
+  prm.delta = Real(0.1);
+  // Every component non-zero, the vertical one (y in 2D, z in 3D) largest.
+  prm.gravity = c.dimension == 3 ? std::array<Real, 3>{0.7, -1.3, -9.81} : std::array<Real, 3>{0.7, -9.81, 0};
+  return prm;
+}
+
+// A lattice of `side_sites` sites per direction at spacing dx in [0, side]^D,
+// each site jittered by up to 0.15 dx per component. Kinds: the lowest
+// layer (vertical index 0) walls at rest, a 2^D cluster at sites 3..4 body
+// particles moving together, the rest fluid with random velocities (up to
+// 0.5 m/s per component) and densities rho0 (1 + [-0.005, 0.025]); boundary
+// densities rho0 (1 + [0, 0.01]). `walls_and_body` false: all fluid.
+// `jitter` false: the perfect lattice. Pressures from the EOS; sorted by cell.
+Scene make_scene(const Case& c, int side_sites, bool walls_and_body = true, bool jitter = true,
+                 unsigned seed = 5) {
+  Scene s;
+  s.c = c;
+  s.prm = parameters(c);
+  s.p.dimension = c.dimension;
+  s.side = side_sites * kDx;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jit(-0.15, 0.15), vel(-0.5, 0.5), fluid_rho(-0.005, 0.025),
+      wall_rho(0.0, 0.01);
+  const int D = c.dimension;
+  const int nz = D == 3 ? side_sites : 1;
+  std::uint32_t id = 0;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < side_sites; ++j)
+      for (int i = 0; i < side_sites; ++i) {
+        const int idx[3] = {i, j, k};
+        Real r[3] = {0, 0, 0};
+        for (int d = 0; d < D; ++d) r[d] = (idx[d] + Real(0.5) + (jitter ? jit(rng) : 0.0)) * kDx;
+        const int vertical = idx[D - 1];
+        bool cluster = true;
+        for (int d = 0; d < D; ++d) cluster = cluster && (idx[d] == 3 || idx[d] == 4);
+        ParticleKind kind = ParticleKind::fluid;
+        if (walls_and_body && vertical == 0) kind = ParticleKind::wall;
+        else if (walls_and_body && cluster) kind = ParticleKind::body;
+        Real v[3] = {0, 0, 0};
+        Real rho = kRho0;
+        if (kind == ParticleKind::fluid) {
+          for (int d = 0; d < D; ++d) v[d] = vel(rng);
+          rho = kRho0 * (1 + fluid_rho(rng));
+        } else {
+          if (kind == ParticleKind::body) { v[0] = 0.05; v[1] = -0.03; v[2] = D == 3 ? 0.02 : 0; }
+          rho = kRho0 * (1 + wall_rho(rng));
+        }
+        s.p.push(r[0], r[1], r[2], v[0], v[1], v[2], rho, kind, id++);
+      }
+  update_pressure(s.prm, s.p);
+  EXPECT_TRUE(configure_grid(s.grid, D, {0, 0, 0}, {s.side, s.side, s.side}, 2 * s.prm.smoothing_length,
+                             c.periodic));
+  test::sort_particles(s.grid, s.p);
+  return s;
+}
+
+// The reference's results per particle, with the size of each group of terms.
+struct Reference {
+  std::vector<std::array<double, 3>> a;       // acceleration
+  std::vector<double> density_rate;
+  std::vector<double> a_scale, rate_scale;    // sum of |terms| (per particle, all components)
+  // Per particle, the largest component of each group of terms.
+  std::vector<double> continuity, diffusion, pressure, viscosity, sps, gravity;
+};
+
+template <class Kernel>
+Reference reference(const Scene& s) {
+  const Case& c = s.c;
+  const FluidParameters& prm = s.prm;
+  const ParticleArrays& P = s.p;
+  const int D = c.dimension;
+  const std::size_t n = P.size();
+  const double h = prm.smoothing_length, m = prm.particle_mass, eta2 = 0.01 * h * h;
+  const Kernel kernel(prm.smoothing_length, D);
+  const double dxs = prm.spacing;
+  auto pos = [&](std::size_t i, int d) { return double((*P.position(d))[i]); };
+  auto vel = [&](std::size_t i, int d) { return double((*P.velocity(d))[i]); };
+  // r_ij = x_i - x_j, the minimum image in periodic directions (the box is
+  // over twice the support wide, so the image within 2h is unique).
+  auto separation = [&](std::size_t i, std::size_t j, double (&r)[3]) {
+    double r2 = 0;
+    for (int d = 0; d < 3; ++d) {
+      r[d] = 0;
+      if (d >= D) continue;
+      r[d] = pos(i, d) - pos(j, d);
+      if (c.periodic[d]) r[d] -= s.side * std::round(r[d] / s.side);
+      r2 += r[d] * r[d];
+    }
+    return r2;
+  };
+  auto in_support = [&](double r2) { return r2 < 4 * h * h && r2 >= 1e-12 * h * h; };
+  auto fluid = [&](std::size_t i) { return P.kind[i] == ParticleKind::fluid; };
+
+  // SPS stress T = tau / rho of each fluid particle from its velocity
+  // gradient G_ab = sum_j V_j (v_j - v_i)_a (grad_i W_ij)_b (all neighbours):
+  //   T = 2 nu_t S - (2/3) nu_t tr(S) I - (2/3) C_I dx^2 |S|^2 I,
+  //   nu_t = (C_s dx)^2 |S|, |S| = sqrt(2 S:S), C_s = 0.12, C_I = 0.0066.
+  std::vector<std::array<double, 9>> T(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    T[i].fill(0);
+    if (!fluid(i) || c.viscosity != ViscosityModel::laminar_sps) continue;
+    double G[3][3] = {};
+    for (std::size_t j = 0; j < n; ++j) {
+      double r[3];
+      const double r2 = separation(i, j, r);
+      if (j == i || !in_support(r2)) continue;
+      const double F = kernel.gradient_factor(std::sqrt(r2)), V = m / P.density[j];
+      for (int a = 0; a < D; ++a)
+        for (int b = 0; b < D; ++b) G[a][b] += V * (vel(j, a) - vel(i, a)) * F * r[b];
+    }
+    double S[3][3], SS = 0, trace = 0;
+    for (int a = 0; a < D; ++a) {
+      trace += G[a][a];
+      for (int b = 0; b < D; ++b) {
+        S[a][b] = 0.5 * (G[a][b] + G[b][a]);
+        SS += S[a][b] * S[a][b];
+      }
+    }
+    const double s_norm2 = 2 * SS, nu_t = (0.12 * dxs) * (0.12 * dxs) * std::sqrt(s_norm2);
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < D; ++b)
+        T[i][3 * a + b] = 2 * nu_t * S[a][b] -
+                          (a == b ? 2.0 / 3.0 * (nu_t * trace + 0.0066 * dxs * dxs * s_norm2) : 0.0);
+  }
+
+  // Fourtakas: k = (rho0 / c0^2) u^(2 - gamma) / 2, u^(2 - gamma) ~ 1 + a1 e + a2 e^2,
+  // e = u - 1 clamped to [0, 0.03]; rho^H_ji = (k_i + k_j) g . r_ji.
+  auto half_gradient = [&](double rho) {
+    const double e = std::clamp(rho / kRho0 - 1, 0.0, 0.03);
+    const double a1 = 2 - kGamma, a2 = (2 - kGamma) * (1 - kGamma) / 2;
+    return 0.5 * kRho0 / (kC0 * kC0) * (1 + a1 * e + a2 * e * e);
+  };
+
+  Reference out;
+  out.a.assign(n, {0, 0, 0});
+  out.density_rate.assign(n, 0);
+  out.a_scale.assign(n, 0);
+  out.rate_scale.assign(n, 0);
+  for (auto* g : {&out.continuity, &out.diffusion, &out.pressure, &out.viscosity, &out.sps, &out.gravity})
+    g->assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    double cont = 0, diff = 0, pres[3] = {}, visc[3] = {}, sps[3] = {};
+    double a_abs = 0, rate_abs = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+      double r[3];
+      const double r2 = separation(i, j, r);
+      if (j == i || !in_support(r2) || (!fluid(i) && !fluid(j))) continue;
+      const double F = kernel.gradient_factor(std::sqrt(r2));
+      double v[3] = {}, v_dot_r = 0;
+      for (int d = 0; d < D; ++d) {
+        v[d] = vel(i, d) - vel(j, d);
+        v_dot_r += v[d] * r[d];
+      }
+      const double rho_i = P.density[i], rho_j = P.density[j];
+      const double t_cont = m * F * v_dot_r;
+      cont += t_cont;
+      rate_abs += std::abs(t_cont);
+      if (c.diffusion != DiffusionModel::none && fluid(i) && fluid(j)) {
+        double drho = rho_j - rho_i;
+        if (c.diffusion == DiffusionModel::fourtakas) {
+          double g_dot_rji = 0;
+          for (int d = 0; d < D; ++d) g_dot_rji += prm.gravity[d] * -r[d];
+          drho -= (half_gradient(rho_i) + half_gradient(rho_j)) * g_dot_rji;
+        }
+        // psi_ij . grad_i W_ij with psi = 2 drho r_ji / (r^2 + eta^2), r_ji . r_ij = -r^2
+        const double t = prm.delta * h * kC0 * 2 * drho * -F * r2 / (r2 + eta2) * (m / rho_j);
+        diff += t;
+        rate_abs += std::abs(t);
+      }
+      if (P.kind[i] == ParticleKind::wall) continue;
+      const double p_term = P.pressure[i] / (rho_i * rho_i) + P.pressure[j] / (rho_j * rho_j);
+      double pi = 0;  // Monaghan 1992
+      if (c.viscosity == ViscosityModel::artificial && v_dot_r < 0) {
+        const double mu = h * v_dot_r / (r2 + eta2);
+        pi = -prm.alpha * kC0 * mu / (0.5 * (rho_i + rho_j));
+      }
+      const double lam = c.viscosity == ViscosityModel::laminar_sps
+                             ? m * 4 * prm.nu * F * r2 / ((rho_i + rho_j) * (r2 + eta2))
+                             : 0.0;
+      for (int d = 0; d < D; ++d) {
+        const double tp = -m * p_term * F * r[d];
+        double tv = -m * pi * F * r[d] + lam * v[d];
+        double ts = 0;
+        for (int b = 0; b < D; ++b) ts += m * (T[i][3 * d + b] / rho_i + T[j][3 * d + b] / rho_j) * F * r[b];
+        pres[d] += tp;
+        visc[d] += tv;
+        sps[d] += ts;
+        a_abs += std::abs(tp) + std::abs(-m * pi * F * r[d]) + std::abs(lam * v[d]) + std::abs(ts);
+      }
+    }
+    out.density_rate[i] = cont + diff;
+    out.rate_scale[i] = rate_abs;
+    out.continuity[i] = std::abs(cont);
+    out.diffusion[i] = std::abs(diff);
+    if (P.kind[i] != ParticleKind::wall) {
+      for (int d = 0; d < D; ++d) {
+        const double g = fluid(i) ? prm.gravity[d] : 0.0;
+        out.a[i][d] = pres[d] + visc[d] + sps[d] + g;
+        a_abs += std::abs(g);
+        out.pressure[i] = std::max(out.pressure[i], std::abs(pres[d]));
+        out.viscosity[i] = std::max(out.viscosity[i], std::abs(visc[d]));
+        out.sps[i] = std::max(out.sps[i], std::abs(sps[d]));
+        out.gravity[i] = std::max(out.gravity[i], std::abs(g));
+      }
+    }
+    out.a_scale[i] = a_abs;
+  }
+  return out;
+}
+
+Reference reference_for(const Scene& s) {
+  return s.c.kernel == KernelType::wendland ? reference<WendlandC2Kernel>(s) : reference<CubicSplineKernel>(s);
+}
+
+std::string case_name(const Case& c) {
+  std::string name = std::to_string(c.dimension) + "D_";
+  name += c.kernel == KernelType::wendland ? "Wendland_" : "Cubic_";
+  name += c.viscosity == ViscosityModel::artificial ? "Artificial_" : "LaminarSps_";
+  name += c.diffusion == DiffusionModel::fourtakas ? "Fourtakas_" : c.diffusion == DiffusionModel::molteni
+                                                                         ? "Molteni_"
+                                                                         : "NoDiffusion_";
+  name += "Periodic";
+  const char* axes = "XYZ";
+  bool any = false;
+  for (int d = 0; d < c.dimension; ++d)
+    if (c.periodic[d]) { name += axes[d]; any = true; }
+  if (!any) name += "None";
+  name += c.background == 0 ? "" : "_Background";
+  return name;
+}
+
+std::vector<Case> all_cases() {
+  std::vector<Case> cases;
+  for (int D : {2, 3})
+    for (KernelType k : {KernelType::wendland, KernelType::cubic})
+      for (ViscosityModel v : {ViscosityModel::artificial, ViscosityModel::laminar_sps})
+        for (DiffusionModel f : {DiffusionModel::fourtakas, DiffusionModel::molteni, DiffusionModel::none})
+          for (int mask = 0; mask < (D == 3 ? 8 : 4); ++mask)
+            for (Real pb : {Real(0), Real(500)}) {
+              Case c;
+              c.dimension = D; c.kernel = k; c.viscosity = v; c.diffusion = f; c.background = pb;
+              c.periodic = {(mask & 1) != 0, (mask & 2) != 0, (mask & 4) != 0};
+              cases.push_back(c);
+            }
+  return cases;
+}
+
+// A ratio for the test's XML output (--gtest_output=xml), 3 digits.
+std::string digits(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", v);
+  return buffer;
+}
+
+// The largest of |got - want| / scale over particles, and where.
+struct Worst {
+  double ratio = 0;
+  std::size_t at = 0;
+  void see(double err, double scale, std::size_t i) {
+    const double q = scale > 0 ? err / scale : (err > 0 ? INFINITY : 0.0);
+    if (q > ratio) { ratio = q; at = i; }
+  }
+};
+
+class FluidForcesReference : public ::testing::TestWithParam<Case> {};
+
+// compute_fluid_forces equals the O(n^2) reference for every particle:
+// acceleration (each component) and density rate, within the path's
+// tolerance; walls have zero acceleration; max_acceleration is the largest
+// fluid |a|. Fails on a wrong or missing term in any model (3D stress
+// components, z parts of dot products, gravity's third component, periodic
+// z shifts, the 3D kernel constants) or a pair missed or counted twice.
+TEST_P(FluidForcesReference, MatchesReference) {
+  const Case c = GetParam();
+  const Scene s = make_scene(c, c.dimension == 3 ? 8 : 12);
+  FluidRates rates;
+  compute_fluid_forces(s.prm, s.p, s.grid, rates);
+  const Reference ref = reference_for(s);
+  const double tol = float_pairs(c) ? kFloatTolerance : kDoubleTolerance;
+  const int D = c.dimension;
+  const std::vector<Real>* a[3] = {&rates.ax, &rates.ay, D == 3 ? &rates.az : nullptr};
+  Worst acc, rate;
+  double max_fluid_a = 0;
+  for (std::size_t i = 0; i < s.p.size(); ++i) {
+    double a2 = 0;
+    for (int d = 0; d < D; ++d) {
+      acc.see(std::abs((*a[d])[i] - ref.a[i][d]), ref.a_scale[i], i);
+      a2 += ref.a[i][d] * ref.a[i][d];
+      if (s.p.kind[i] == ParticleKind::wall) {
+        EXPECT_EQ((*a[d])[i], 0.0);
+      }
+    }
+    if (s.p.kind[i] == ParticleKind::fluid) max_fluid_a = std::max(max_fluid_a, std::sqrt(a2));
+    rate.see(std::abs(rates.density_rate[i] - ref.density_rate[i]), ref.rate_scale[i], i);
+  }
+  EXPECT_LE(acc.ratio, tol) << "acceleration of particle id " << s.p.id[acc.at] << " (kind "
+                            << int(s.p.kind[acc.at]) << ")";
+  EXPECT_LE(rate.ratio, tol) << "density rate of particle id " << s.p.id[rate.at] << " (kind "
+                             << int(s.p.kind[rate.at]) << ")";
+  EXPECT_NEAR(rates.max_acceleration, max_fluid_a, 100 * tol * max_fluid_a);
+  RecordProperty("acceleration_error", digits(acc.ratio));
+  RecordProperty("density_rate_error", digits(rate.ratio));
+
+  // Every group of terms in use matters at this tolerance somewhere.
+  auto largest = [&](const std::vector<double>& group, const std::vector<double>& scale) {
+    double q = 0;
+    for (std::size_t i = 0; i < group.size(); ++i)
+      if (scale[i] > 0) q = std::max(q, group[i] / scale[i]);
+    return q;
+  };
+  EXPECT_GT(largest(ref.continuity, ref.rate_scale), 100 * tol);
+  if (c.diffusion != DiffusionModel::none) {
+    EXPECT_GT(largest(ref.diffusion, ref.rate_scale), 100 * tol);
+  }
+  EXPECT_GT(largest(ref.pressure, ref.a_scale), 100 * tol);
+  EXPECT_GT(largest(ref.viscosity, ref.a_scale), 100 * tol);
+  if (c.viscosity == ViscosityModel::laminar_sps) {
+    EXPECT_GT(largest(ref.sps, ref.a_scale), 100 * tol);
+  }
+  EXPECT_GT(largest(ref.gravity, ref.a_scale), 100 * tol);
+}
+
+std::string param_name(const ::testing::TestParamInfo<Case>& p) { return case_name(p.param); }
+
+INSTANTIATE_TEST_SUITE_P(AllModels, FluidForcesReference, ::testing::ValuesIn(all_cases()), param_name);
+
+// Symmetry of the 3D pair terms: in a periodic box of fluid only, without
+// gravity, the pair forces are antisymmetric (m a_ij = -m a_ji), so the total
+// momentum change sum_i m a_i is zero to rounding (relative to the sum of
+// |m a| terms), for each kernel and viscosity model, in the float and the
+// double pair loop. Fails if a 3D term is not antisymmetric (e.g. a stress
+// component taken from one particle only, or a z term with the wrong sign).
+TEST(FluidForces3D, MomentumIsConservedInAPeriodicBox) {
+  for (KernelType k : {KernelType::wendland, KernelType::cubic})
+    for (ViscosityModel v : {ViscosityModel::artificial, ViscosityModel::laminar_sps})
+      for (Real pb : {Real(0), Real(500)}) {
+        Case c;
+        c.dimension = 3; c.kernel = k; c.viscosity = v; c.background = pb; c.periodic = {true, true, true};
+        Scene s = make_scene(c, 8, /*walls_and_body=*/false);
+        s.prm.gravity = {0, 0, 0};
+        FluidRates rates;
+        compute_fluid_forces(s.prm, s.p, s.grid, rates);
+        const Reference ref = reference_for(s);
+        double total[3] = {0, 0, 0}, scale = 0;
+        for (std::size_t i = 0; i < s.p.size(); ++i) {
+          total[0] += s.prm.particle_mass * rates.ax[i];
+          total[1] += s.prm.particle_mass * rates.ay[i];
+          total[2] += s.prm.particle_mass * rates.az[i];
+          scale += s.prm.particle_mass * ref.a_scale[i];
+        }
+        const double tol = float_pairs(c) ? kFloatTolerance : kDoubleTolerance;
+        for (int d = 0; d < 3; ++d) EXPECT_LE(std::abs(total[d]), tol * scale) << case_name(c) << " axis " << d;
+        RecordProperty("momentum_" + case_name(c), digits(std::abs(total[0]) / scale) + " " +
+                                                       digits(std::abs(total[1]) / scale) + " " +
+                                                       digits(std::abs(total[2]) / scale));
+      }
+}
+
+// A perfect periodic cubic lattice at rest, uniform density rho0 and uniform
+// pressure 1000 Pa (from the background pressure, double pair loop; or set
+// directly with p_b = 0, float loop where enabled), no gravity: every pair
+// term cancels by the lattice's symmetry, so the acceleration is zero to
+// rounding (relative to the sum of |pressure terms|) and the density rate is
+// exactly zero (v_ij = 0 and rho_j - rho_i = 0 in every term). Fails if a
+// 3D pair is missed or seen twice (an unbalanced neighbour set), e.g. at a
+// periodic z wrap.
+TEST(FluidForces3D, UniformPressureLatticeAtRestStaysAtRest) {
+  for (KernelType k : {KernelType::wendland, KernelType::cubic})
+    for (ViscosityModel v : {ViscosityModel::artificial, ViscosityModel::laminar_sps})
+      for (DiffusionModel f : {DiffusionModel::fourtakas, DiffusionModel::molteni})
+        for (Real pb : {Real(0), Real(1000)}) {
+          Case c;
+          c.dimension = 3; c.kernel = k; c.viscosity = v; c.diffusion = f; c.background = pb;
+          c.periodic = {true, true, true};
+          Scene s = make_scene(c, 8, /*walls_and_body=*/false, /*jitter=*/false);
+          s.prm.gravity = {0, 0, 0};
+          for (std::size_t i = 0; i < s.p.size(); ++i) {
+            s.p.vx[i] = s.p.vy[i] = s.p.vz[i] = 0;
+            s.p.density[i] = kRho0;
+          }
+          update_pressure(s.prm, s.p);
+          if (pb == 0) std::fill(s.p.pressure.begin(), s.p.pressure.end(), Real(1000));
+          ASSERT_EQ(s.p.pressure[0], Real(1000));
+          FluidRates rates;
+          compute_fluid_forces(s.prm, s.p, s.grid, rates);
+          const Reference ref = reference_for(s);
+          const double tol = float_pairs(c) ? kFloatTolerance : kDoubleTolerance;
+          for (std::size_t i = 0; i < s.p.size(); ++i) {
+            ASSERT_GT(ref.a_scale[i], 0);
+            EXPECT_LE(std::abs(rates.ax[i]), tol * ref.a_scale[i]) << case_name(c);
+            EXPECT_LE(std::abs(rates.ay[i]), tol * ref.a_scale[i]) << case_name(c);
+            EXPECT_LE(std::abs(rates.az[i]), tol * ref.a_scale[i]) << case_name(c);
+            EXPECT_EQ(rates.density_rate[i], 0.0) << case_name(c);
+          }
+        }
+}
+
+}  // namespace
+}  // namespace flotsam
