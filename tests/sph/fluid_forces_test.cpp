@@ -66,6 +66,7 @@ struct Case {
   DiffusionModel diffusion = DiffusionModel::fourtakas;
   std::array<bool, 3> periodic{false, false, false};
   Real background = 0;  // p_b: 0 lets the artificial viscosity take the float pair loop
+  int sites = 0;        // lattice sites per direction; 0: 12 in 2D (4 cells of 2h), 8 in 3D (3 cells)
 };
 
 // Whether the interaction computes this case's pair terms in float
@@ -109,9 +110,9 @@ FluidParameters parameters(const Case& c) {
 // layer (vertical index 0) walls at rest, a 2^D cluster at sites 3..4 body
 // particles moving together, the rest fluid with random velocities (up to
 // 0.5 m/s per component) and densities rho0 (1 + [-0.005, 0.025]); boundary
-// densities rho0 (1 + [0, 0.01]). `walls_and_body` false: all fluid.
+// densities rho0 (1 + [0, 0.01]). `walls`, `body` false: none of that kind.
 // `jitter` false: the perfect lattice. Pressures from the EOS; sorted by cell.
-Scene make_scene(const Case& c, int side_sites, bool walls_and_body = true, bool jitter = true,
+Scene make_scene(const Case& c, int side_sites, bool walls = true, bool body = true, bool jitter = true,
                  unsigned seed = 5) {
   Scene s;
   s.c = c;
@@ -134,8 +135,8 @@ Scene make_scene(const Case& c, int side_sites, bool walls_and_body = true, bool
         bool cluster = true;
         for (int d = 0; d < D; ++d) cluster = cluster && (idx[d] == 3 || idx[d] == 4);
         ParticleKind kind = ParticleKind::fluid;
-        if (walls_and_body && vertical == 0) kind = ParticleKind::wall;
-        else if (walls_and_body && cluster) kind = ParticleKind::body;
+        if (walls && vertical == 0) kind = ParticleKind::wall;
+        else if (body && cluster) kind = ParticleKind::body;
         Real v[3] = {0, 0, 0};
         Real rho = kRho0;
         if (kind == ParticleKind::fluid) {
@@ -161,6 +162,7 @@ struct Reference {
   std::vector<double> a_scale, rate_scale;    // sum of |terms| (per particle, all components)
   // Per particle, the largest component of each group of terms.
   std::vector<double> continuity, diffusion, pressure, viscosity, sps, gravity;
+  double max_viscous_rate = 0;  // max over fluid i and its pairs of |h v_ij . r_ij / (r^2 + eta^2)|
 };
 
 template <class Kernel>
@@ -252,6 +254,7 @@ Reference reference(const Scene& s) {
         v_dot_r += v[d] * r[d];
       }
       const double rho_i = P.density[i], rho_j = P.density[j];
+      if (fluid(i)) out.max_viscous_rate = std::max(out.max_viscous_rate, std::abs(h * v_dot_r / (r2 + eta2)));
       const double t_cont = m * F * v_dot_r;
       cont += t_cont;
       rate_abs += std::abs(t_cont);
@@ -326,6 +329,7 @@ std::string case_name(const Case& c) {
     if (c.periodic[d]) { name += axes[d]; any = true; }
   if (!any) name += "None";
   name += c.background == 0 ? "" : "_Background";
+  if (c.sites > 0) name += "_Sites" + std::to_string(c.sites);
   return name;
 }
 
@@ -372,7 +376,7 @@ class FluidForcesReference : public ::testing::TestWithParam<Case> {};
 // z shifts, the 3D kernel constants) or a pair missed or counted twice.
 TEST_P(FluidForcesReference, MatchesReference) {
   const Case c = GetParam();
-  const Scene s = make_scene(c, c.dimension == 3 ? 8 : 12);
+  const Scene s = make_scene(c, c.sites > 0 ? c.sites : c.dimension == 3 ? 8 : 12);
   FluidRates rates;
   compute_fluid_forces(s.prm, s.p, s.grid, rates);
   const Reference ref = reference_for(s);
@@ -398,6 +402,7 @@ TEST_P(FluidForcesReference, MatchesReference) {
   EXPECT_LE(rate.ratio, tol) << "density rate of particle id " << s.p.id[rate.at] << " (kind "
                              << int(s.p.kind[rate.at]) << ")";
   EXPECT_NEAR(rates.max_acceleration, max_fluid_a, 100 * tol * max_fluid_a);
+  EXPECT_NEAR(rates.max_viscous_rate, ref.max_viscous_rate, 10 * tol * ref.max_viscous_rate);
   RecordProperty("acceleration_error", digits(acc.ratio));
   RecordProperty("density_rate_error", digits(rate.ratio));
 
@@ -424,10 +429,29 @@ std::string param_name(const ::testing::TestParamInfo<Case>& p) { return case_na
 
 INSTANTIATE_TEST_SUITE_P(AllModels, FluidForcesReference, ::testing::ValuesIn(all_cases()), param_name);
 
-// Symmetry of the 3D pair terms: in a periodic box of fluid only, without
+// 3D with 11 sites a side: 4 cells of 2h, so a periodic x direction has the
+// interaction's two-cell blocks (3 cells allow only one) and their wrap.
+std::vector<Case> wider_cases() {
+  std::vector<Case> cases;
+  for (ViscosityModel v : {ViscosityModel::artificial, ViscosityModel::laminar_sps})
+    for (int mask : {0, 1, 7}) {
+      Case c;
+      c.viscosity = v;
+      c.sites = 11;
+      c.periodic = {(mask & 1) != 0, (mask & 2) != 0, (mask & 4) != 0};
+      cases.push_back(c);
+    }
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(WiderBox, FluidForcesReference, ::testing::ValuesIn(wider_cases()), param_name);
+
+// Symmetry of the 3D pair terms: in a periodic box of fluid and a cluster of
+// body particles (no walls, whose reaction is not reported), without
 // gravity, the pair forces are antisymmetric (m a_ij = -m a_ji), so the total
-// momentum change sum_i m a_i is zero to rounding (relative to the sum of
-// |m a| terms), for each kernel and viscosity model, in the float and the
+// momentum change sum_i m a_i over fluid and body is zero to rounding
+// (relative to the sum of |m a| terms): the body's total is minus the
+// fluid's (and large against the tolerance), for each kernel and viscosity model, in the float and the
 // double pair loop. Fails if a 3D term is not antisymmetric (e.g. a stress
 // component taken from one particle only, or a z term with the wrong sign).
 TEST(FluidForces3D, MomentumIsConservedInAPeriodicBox) {
@@ -436,19 +460,26 @@ TEST(FluidForces3D, MomentumIsConservedInAPeriodicBox) {
       for (Real pb : {Real(0), Real(500)}) {
         Case c;
         c.dimension = 3; c.kernel = k; c.viscosity = v; c.background = pb; c.periodic = {true, true, true};
-        Scene s = make_scene(c, 8, /*walls_and_body=*/false);
+        Scene s = make_scene(c, 8, /*walls=*/false, /*body=*/true);
         s.prm.gravity = {0, 0, 0};
         FluidRates rates;
         compute_fluid_forces(s.prm, s.p, s.grid, rates);
         const Reference ref = reference_for(s);
-        double total[3] = {0, 0, 0}, scale = 0;
+        double total[3] = {0, 0, 0}, body[3] = {0, 0, 0}, scale = 0;
         for (std::size_t i = 0; i < s.p.size(); ++i) {
-          total[0] += s.prm.particle_mass * rates.ax[i];
-          total[1] += s.prm.particle_mass * rates.ay[i];
-          total[2] += s.prm.particle_mass * rates.az[i];
-          scale += s.prm.particle_mass * ref.a_scale[i];
+          const double m = s.prm.particle_mass, f[3] = {m * rates.ax[i], m * rates.ay[i], m * rates.az[i]};
+          for (int d = 0; d < 3; ++d) {
+            total[d] += f[d];
+            if (s.p.kind[i] == ParticleKind::body) body[d] += f[d];
+          }
+          scale += m * ref.a_scale[i];
         }
-        const double tol = float_pairs(c) ? kFloatTolerance : kDoubleTolerance;
+        // Relative to the sum of all |terms|: each particle's rounding is at
+        // most the per-particle tolerance, but the ~500 independent roundings
+        // add up like a random walk, so 1/sqrt(500) of it with a margin
+        // (measured: float 1.9e-9, double 5e-18).
+        const double tol = float_pairs(c) ? 2e-7 : 1e-15;
+        EXPECT_GT(std::sqrt(body[0] * body[0] + body[1] * body[1] + body[2] * body[2]), 100 * tol * scale);
         for (int d = 0; d < 3; ++d) EXPECT_LE(std::abs(total[d]), tol * scale) << case_name(c) << " axis " << d;
         RecordProperty("momentum_" + case_name(c), digits(std::abs(total[0]) / scale) + " " +
                                                        digits(std::abs(total[1]) / scale) + " " +
@@ -472,7 +503,7 @@ TEST(FluidForces3D, UniformPressureLatticeAtRestStaysAtRest) {
           Case c;
           c.dimension = 3; c.kernel = k; c.viscosity = v; c.diffusion = f; c.background = pb;
           c.periodic = {true, true, true};
-          Scene s = make_scene(c, 8, /*walls_and_body=*/false, /*jitter=*/false);
+          Scene s = make_scene(c, 8, /*walls=*/false, /*body=*/false, /*jitter=*/false);
           s.prm.gravity = {0, 0, 0};
           for (std::size_t i = 0; i < s.p.size(); ++i) {
             s.p.vx[i] = s.p.vy[i] = s.p.vz[i] = 0;
@@ -485,13 +516,17 @@ TEST(FluidForces3D, UniformPressureLatticeAtRestStaysAtRest) {
           compute_fluid_forces(s.prm, s.p, s.grid, rates);
           const Reference ref = reference_for(s);
           const double tol = float_pairs(c) ? kFloatTolerance : kDoubleTolerance;
+          double worst = 0;
           for (std::size_t i = 0; i < s.p.size(); ++i) {
             ASSERT_GT(ref.a_scale[i], 0);
+            worst = std::max({worst, std::abs(rates.ax[i]) / ref.a_scale[i], std::abs(rates.ay[i]) / ref.a_scale[i],
+                              std::abs(rates.az[i]) / ref.a_scale[i]});
             EXPECT_LE(std::abs(rates.ax[i]), tol * ref.a_scale[i]) << case_name(c);
             EXPECT_LE(std::abs(rates.ay[i]), tol * ref.a_scale[i]) << case_name(c);
             EXPECT_LE(std::abs(rates.az[i]), tol * ref.a_scale[i]) << case_name(c);
             EXPECT_EQ(rates.density_rate[i], 0.0) << case_name(c);
           }
+          RecordProperty("at_rest_" + case_name(c), digits(worst));
         }
 }
 
