@@ -95,7 +95,8 @@ TEST(Shifting, CloseParticlesAreMovedApart) {
 }
 
 // 3D: a 10 x 10 x 10 lattice at dx = 0.05 m, h = 1.5 dx (3 cells of one
-// support per direction), moving at 1 m/s along x, periodic in x and y and,
+// support per direction), moving at 1 m/s along (0.36, 0.48, 0.8) (so the
+// speed the laws scale with needs every component), periodic in x and y and,
 // when `periodic_z`, in z; each coordinate jittered by up to `jitter` dx.
 constexpr int kSide3 = 10;
 
@@ -114,8 +115,8 @@ Box lattice_3d(KernelType kernel, bool periodic_z, double jitter, unsigned seed 
   for (int k = 0; k < kSide3; ++k)
     for (int j = 0; j < kSide3; ++j)
       for (int i = 0; i < kSide3; ++i)
-        b.p.push((i + 0.5 + u(rng)) * kDx, (j + 0.5 + u(rng)) * kDx, (k + 0.5 + u(rng)) * kDx, 1, 0, 0, 1000,
-                 ParticleKind::fluid, id++);
+        b.p.push((i + 0.5 + u(rng)) * kDx, (j + 0.5 + u(rng)) * kDx, (k + 0.5 + u(rng)) * kDx, 0.36, 0.48, 0.8,
+                 1000, ParticleKind::fluid, id++);
   const Real side = kSide3 * kDx;
   EXPECT_TRUE(configure_grid(b.grid, 3, {0, 0, 0}, {side, side, side}, 2 * b.prm.smoothing_length,
                              {true, true, periodic_z}));
@@ -165,7 +166,7 @@ double gradient_norm2(const Concentration& c) {
   return sum;
 }
 
-// The two laws in 3D: the shift, and the reference's d and pair weight.
+// The two laws in 3D at time step dt: the shift, and the reference's d and pair weight.
 struct Law {
   const char* name;
   std::function<void(Box&, FluidRates&)> shift;
@@ -175,12 +176,12 @@ struct Law {
 
 constexpr Real kDt3 = Real(5e-3);
 
-std::vector<Law> laws_3d() {
+std::vector<Law> laws_3d(Real dt = kDt3) {
   const double h = Real(1.5) * kDx, U = 1;
   return {
-      {"lind", [](Box& b, FluidRates& r) { lind_2012_shift(b.prm, 2, kDt3, b.p, b.grid, r); }, 2 * h * U * kDt3,
+      {"lind", [dt](Box& b, FluidRates& r) { lind_2012_shift(b.prm, 2, dt, b.p, b.grid, r); }, 2 * h * U * dt,
        [](double, const Box&) { return 1.0; }},
-      {"sun", [](Box& b, FluidRates& r) { sun_2017_shift(b.prm, kDt3, b.p, b.grid, r); }, 4 * h * U * kDt3,
+      {"sun", [dt](Box& b, FluidRates& r) { sun_2017_shift(b.prm, dt, b.p, b.grid, r); }, 4 * h * U * dt,
        [](double w, const Box& b) {
          const double w_dx = b.prm.kernel == KernelType::wendland
                                  ? WendlandC2Kernel(b.prm.smoothing_length, 3).value(kDx)
@@ -280,6 +281,37 @@ TEST(Shifting3D, NoShiftForATruncatedSupport) {
     }
     EXPECT_GE(truncated, 200) << law.name;  // at least the top and bottom layers
     EXPECT_GE(shifted, 400) << law.name;
+  }
+}
+
+// With a time step 8 times longer, shifts whose reference length exceeds
+// 0.1 h are cut to 0.1 h along the reference direction (the 3D length, z
+// included), the others are as the reference says. Fails if the cap uses
+// the length in x and y only, or scales one component only.
+TEST(Shifting3D, LongShiftsAreCappedAtATenthOfH) {
+  for (const Law& law : laws_3d(8 * kDt3)) {
+    Box b = lattice_3d(KernelType::wendland, /*periodic_z=*/true, 0.1);
+    const Box before = b;
+    const auto weight = [&](double w) { return law.weight(w, before); };
+    const Concentration c0 = concentration_for(before, true, weight);
+    FluidRates r;
+    law.shift(b, r);
+    const double cap = 0.1 * b.prm.smoothing_length;
+    int capped = 0;
+    for (std::size_t i = 0; i < b.p.size(); ++i) {
+      double want[3], len = 0;
+      for (int d = 0; d < 3; ++d) {
+        want[d] = -law.d * c0.weighted[i][d];
+        len += want[d] * want[d];
+      }
+      len = std::sqrt(len);
+      if (std::abs(len - cap) < 1e-9 * cap) continue;  // too close to call
+      const double scale = len > cap ? cap / len : 1.0;
+      capped += len > cap;
+      const double got[3] = {r.shift_x[i], r.shift_y[i], r.shift_z[i]};
+      for (int d = 0; d < 3; ++d) EXPECT_NEAR(got[d], want[d] * scale, 1e-12 * cap) << law.name << " axis " << d;
+    }
+    EXPECT_GT(capped, 20) << law.name;
   }
 }
 
