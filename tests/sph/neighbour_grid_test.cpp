@@ -294,5 +294,26 @@ TEST_P(GridSpan3D, TwoCellsVisitTheUnionOfTheirBlocksOnce) {
 
 INSTANTIATE_TEST_SUITE_P(Periodicity, GridSpan3D, kPeriodic3);
 
+// 3D: points far outside the grid, infinite or NaN in z (or x, y) go to the
+// nearest edge layer (NaN: layer 0), with no int overflow (UBSan in the asan
+// preset). Fails if the z key is computed without the clamp.
+TEST(NeighbourGrid, FarAwayAndNaNPointsGoToEdgeCells3D) {
+  NeighbourGrid g;
+  ASSERT_TRUE(configure_grid(g, 3, {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0}, 0.25, {false, false, false}));
+  const Real inf = std::numeric_limits<Real>::infinity(), nan = std::numeric_limits<Real>::quiet_NaN();
+  std::vector<Real> x{0.1, 0.1, 0.1, 0.1, 1e30}, y{0.1, 0.1, 0.1, 0.6, nan}, z{1e30, -inf, nan, 0.6, 0.9};
+  std::vector<std::uint32_t> order;
+  sort_by_cell(g, x, y, z, order);
+  std::vector<std::uint32_t> cell(x.size());
+  for (std::size_t k = 0; k < order.size(); ++k) cell[order[k]] = g.cell_of[k];
+  const auto at = [&](int cx, int cy, int cz) { return static_cast<std::uint32_t>((cz * 4 + cy) * 4 + cx); };
+  EXPECT_EQ(cell[0], at(0, 0, 3));
+  EXPECT_EQ(cell[1], at(0, 0, 0));
+  EXPECT_EQ(cell[2], at(0, 0, 0));
+  EXPECT_EQ(cell[3], at(0, 2, 2));
+  EXPECT_EQ(cell[4], at(3, 0, 3));
+  EXPECT_EQ(g.cell_start.back(), 5u);
+}
+
 }  // namespace
 }  // namespace flotsam
