@@ -42,6 +42,8 @@
 #include <string>
 #include <vector>
 
+#include <omp.h>
+
 #include "sph/fluid_forces.hpp"
 #include "sph/monaghan_lattanzio_1985.hpp"
 #include "sph/wendland_1995.hpp"
@@ -528,6 +530,34 @@ TEST(FluidForces3D, UniformPressureLatticeAtRestStaysAtRest) {
           }
           RecordProperty("at_rest_" + case_name(c), digits(worst));
         }
+}
+
+// The 3D interaction gathers per particle in a fixed order, so its results
+// are bit for bit the same with 1 and 3 threads (fluid_forces.hpp), in the
+// float and double pair loops and with SPS. Fails on a race or a
+// thread-dependent reduction order in a 3D path.
+TEST(FluidForces3D, ResultsDoNotDependOnTheThreadCount) {
+  for (ViscosityModel v : {ViscosityModel::artificial, ViscosityModel::laminar_sps})
+    for (Real pb : {Real(0), Real(500)}) {
+      Case c;
+      c.viscosity = v;
+      c.background = pb;
+      c.periodic = {true, false, true};
+      c.sites = 11;
+      const Scene s = make_scene(c, 11);
+      const int threads = omp_get_max_threads();
+      FluidRates one, three;
+      omp_set_num_threads(1);
+      compute_fluid_forces(s.prm, s.p, s.grid, one);
+      omp_set_num_threads(3);
+      compute_fluid_forces(s.prm, s.p, s.grid, three);
+      omp_set_num_threads(threads);
+      EXPECT_EQ(one.ax, three.ax) << case_name(c);
+      EXPECT_EQ(one.ay, three.ay) << case_name(c);
+      EXPECT_EQ(one.az, three.az) << case_name(c);
+      EXPECT_EQ(one.density_rate, three.density_rate) << case_name(c);
+      EXPECT_EQ(one.max_acceleration, three.max_acceleration) << case_name(c);
+    }
 }
 
 }  // namespace
