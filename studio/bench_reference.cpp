@@ -114,10 +114,9 @@ class HydrostaticPressure final : public ReferenceMeasure {
  public:
   HydrostaticPressure(const Scene& scene, const Model& model)
       : end_time_(model.end_time), rest_level_(rest_level(scene, model)),
-        profile_({.x = 0.5 * scene.tank.size[0], .tank_width = scene.tank.size[0], .spacing = model.spacing,
-                  .rest_level = rest_level_,
-                  .fluid = {model.rest_density, std::hypot(model.gravity[0], model.gravity[1]), model.eos_stiffness,
-                            model.eos_gamma},
+        profile_({.x = 0.5 * scene.tank.size[0], .y = 0.5 * breadth(scene, model), .tank_width = scene.tank.size[0],
+                  .tank_breadth = breadth(scene, model), .spacing = model.spacing, .rest_level = rest_level_,
+                  .fluid = {model.rest_density, gravity(model), model.eos_stiffness, model.eos_gamma},
                   .interpolation = {model.kernel, model.smoothing_length, model.particle_mass}}) {}
   std::string name() const override { return kind_name(ReferenceKind::hydrostatic_pressure); }
   std::vector<double> sample_times() const override { return hydrostatic_sample_times(end_time_); }
@@ -140,8 +139,17 @@ class HydrostaticPressure final : public ReferenceMeasure {
   }
 
  private:
+  // The tank's extent across (3D: along y; 2D: per metre of width).
+  static double breadth(const Scene& scene, const Model& model) {
+    return model.dimension == 3 ? scene.tank.size[1] : 1.0;
+  }
+  static double gravity(const Model& model) {
+    const std::array<double, 3>& g = model.gravity;
+    return model.dimension == 3 ? std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]) : std::hypot(g[0], g[1]);
+  }
   static double rest_level(const Scene& scene, const Model& model) {
-    return static_cast<double>(model.initial_fluid) * model.particle_mass / model.rest_density / scene.tank.size[0];
+    return static_cast<double>(model.initial_fluid) * model.particle_mass / model.rest_density / scene.tank.size[0] /
+           breadth(scene, model);
   }
   double end_time_, rest_level_;
   HydrostaticProfile profile_;

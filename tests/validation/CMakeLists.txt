@@ -7,6 +7,15 @@ flotsam_add_test(validation_tests
 target_compile_definitions(validation_tests PRIVATE
   FLOTSAM_VALIDATION_OUT="${PROJECT_BINARY_DIR}/validation")
 
+# 3D (issue 18) at CI resolution: the hydrostatic tank and the 2D dam break
+# extruded into a periodic slab, against the 2D run.
+flotsam_add_test(validation_3d_tests
+  SOURCES validation_support.cpp hydrostatic_3d_test.cpp dam_break_slab_test.cpp
+  LIBS flotsam_measure flotsam_scene
+  LABELS validation)
+target_compile_definitions(validation_3d_tests PRIVATE
+  FLOTSAM_VALIDATION_OUT="${PROJECT_BINARY_DIR}/validation")
+
 # Bodies against Archimedes (cases/buoyant-cylinder.toml and variants) at CI
 # resolution; the cases that do not meet their tolerance yet, and the wedge
 # drop against Zhao et al. 1996 (cases/wedge-drop-zhao.toml), carry the label
