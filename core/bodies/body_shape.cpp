@@ -119,6 +119,8 @@ BodyShape make_body_shape(const ShapeSpec& spec) {
       if (!is_simple(s.polygon)) throw std::invalid_argument("shape.points: the polygon's edges cross");
       return s;
     }
+    case ShapeType::sphere:
+    case ShapeType::mesh: throw std::invalid_argument("shape.type: 3D shapes have no 2D section");
   }
   throw std::invalid_argument("shape.type: unknown");
 }

@@ -3,6 +3,7 @@
 find_package(tomlplusplus REQUIRED)
 
 add_library(flotsam_scene STATIC
+  case_dimension.cpp
   case_error.cpp
   case_file.cpp
   load_context.cpp

@@ -14,6 +14,18 @@
 #include "scene/validate.hpp"
 
 namespace flotsam {
+namespace {
+
+// Mesh files are written relative to the case file: resolve them against its folder.
+void resolve_files(Scene& scene, const std::string& source_name) {
+  const std::filesystem::path folder = std::filesystem::path(source_name).parent_path();
+  for (BodySpec& b : scene.bodies) {
+    if (b.shape.type != ShapeType::mesh) continue;
+    b.shape.resolved_file = (folder / b.shape.file).lexically_normal().string();
+  }
+}
+
+}  // namespace
 
 Scene load_case_string(std::string_view text, std::string_view source_name,
                        const std::vector<std::string>& overrides) {
@@ -29,6 +41,7 @@ Scene load_case_string(std::string_view text, std::string_view source_name,
   apply_overrides(root, overrides, ctx);
   Scene scene = read_scene(root, ctx);
   validate_scene(scene, ctx);
+  resolve_files(scene, name);
   scene.source_path = name;
   scene.source_text = std::string(text);
   return scene;

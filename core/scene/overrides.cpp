@@ -143,7 +143,10 @@ struct Override {
                           std::find(groups.begin(), groups.end(), inner) != groups.end();
     if (target == nullptr && !is_group) {
       std::vector<std::string_view> keys(groups.begin(), groups.end());
-      for (const ParamMeta* p : table->params) keys.push_back(p->key);
+      for (const ParamMeta* p : table->params) {
+        // A key of both dimensions has two descriptors (body.dofs): list it once
+        if (std::find(keys.begin(), keys.end(), p->key) == keys.end()) keys.push_back(p->key);
+      }
       fail("unknown key '" + key + "'" + suggestion(inner, keys));
     }
     toml::table* where = array ? &element(root, *table, seg[1]) : &child_table(root, seg[0], seg[0]);

@@ -16,13 +16,16 @@ constexpr std::string_view integrator_names[] = {"symplectic", "verlet"};
 constexpr std::string_view shifting_names[] = {"none", "fickian", "sun_2017"};
 constexpr std::string_view wall_names[] = {"dynamic", "adami_2012"};
 constexpr std::string_view initial_flow_names[] = {"none", "taylor_green", "progressive_wave"};
-constexpr std::string_view shape_names[] = {"wedge", "cylinder", "box", "polygon"};
+constexpr std::string_view shape_names[] = {"wedge", "cylinder", "box", "polygon", "sphere", "mesh"};
+constexpr unsigned shape_dimensions[] = {in_both, in_both, in_both, in_2d, in_3d, in_3d};
 constexpr std::string_view motion_names[] = {"free", "prescribed", "fixed"};
 constexpr std::string_view paddle_names[] = {"piston", "flap"};
 constexpr std::string_view prescribed_names[] = {"constant", "sinusoid", "table"};
 constexpr std::string_view table_quantity_names[] = {"position", "velocity"};
-constexpr std::string_view axis_names[] = {"x", "y"};
+constexpr std::string_view axis_names[] = {"x", "y", "z"};
+constexpr unsigned axis_dimensions[] = {in_both, in_both, in_3d};
 constexpr std::string_view dof_names[] = {"x", "y", "rotation"};
+constexpr std::string_view dof_3d_names[] = {"x", "y", "z", "roll", "pitch", "yaw"};
 constexpr std::string_view reference_names[] = {"dam_break_front", "hydrostatic_pressure", "floating_equilibrium",
                                                 "taylor_green_decay"};
 
@@ -38,6 +41,9 @@ std::span<const Param<CaseSettings>> case_parameters() {
       param<&C::output_interval>({.key = "output_interval", .unit = "s",
                                   .description = "time between recorded frames and CSV rows",
                                   .range = positive()}),
+      param<&C::dimension>({.key = "dimension",
+                            .description = "2 or 3; if not given, the number of components of tank.size",
+                            .range = closed(2.0, 3.0)}),
   };
   return params;
 }
@@ -108,13 +114,15 @@ std::span<const Param<FluidSettings>> fluid_parameters() {
 std::span<const Param<TankSettings>> tank_parameters() {
   using T = TankSettings;
   static constexpr Param<T> params[] = {
-      param<&T::size>({.key = "size", .unit = "m", .description = "width and height of the tank",
+      param<&T::size>({.key = "size", .unit = "m",
+                       .description = "width and height (2D) or length, breadth and height (3D); "
+                                      "its length is the case's dimension",
                        .range = positive(), .required = true}),
       param<&T::water_depth>({.key = "water_depth", .unit = "m",
                               .description = "still water depth; 0 = none",
                               .range = non_negative()}),
       param<&T::periodic>({.key = "periodic", .description = "periodic directions (no walls)",
-                           .choices = axis_names}),
+                           .choices = axis_names, .choice_dimensions = axis_dimensions}),
   };
   return params;
 }
@@ -156,11 +164,21 @@ std::span<const Param<BodySpec>> body_parameters() {
   static constexpr Param<B> params[] = {
       param<&B::name>({.key = "name", .description = "unique body name", .required = true}),
       param<&B::shape, &S::type>({.key = "shape.type", .description = "shape of the body",
-                                  .choices = shape_names, .required = true, .selector = true}),
+                                  .choices = shape_names, .required = true, .selector = true,
+                                  .choice_dimensions = shape_dimensions}),
       param<&B::shape, &S::diameter>({.key = "shape.diameter", .unit = "m",
-                                      .description = "cylinder diameter", .range = positive(),
+                                      .description = "cylinder or sphere diameter", .range = positive(),
                                       .required = true,
-                                      .applies_to = only(ShapeType::cylinder)}),
+                                      .applies_to = only(ShapeType::cylinder, ShapeType::sphere)}),
+      param<&B::shape, &S::length>({.key = "shape.length", .unit = "m",
+                                    .description = "cylinder length along its axis; wedge length along y",
+                                    .range = positive(), .required = true,
+                                    .applies_to = only(ShapeType::cylinder, ShapeType::wedge),
+                                    .dimensions = in_3d,
+                                    .dimension_hint = "a 2D body is a section, per metre of width"}),
+      param<&B::shape, &S::axis>({.key = "shape.axis", .description = "cylinder axis, body frame",
+                                  .applies_to = only(ShapeType::cylinder), .dimensions = in_3d,
+                                  .dimension_hint = "a 2D cylinder's axis is z, out of the plane"}),
       param<&B::shape, &S::deadrise_deg>({.key = "shape.deadrise_deg", .unit = "deg",
                                           .description = "wedge deadrise angle",
                                           .range = open(0.0, 90.0), .required = true,
@@ -174,15 +192,23 @@ std::span<const Param<BodySpec>> body_parameters() {
                                     .range = positive(), .required = true,
                                     .applies_to = only(ShapeType::wedge)}),
       param<&B::shape, &S::size>({.key = "shape.size", .unit = "m",
-                                  .description = "box width and height", .range = positive(),
+                                  .description = "box sides along x, y (and z in 3D)", .range = positive(),
                                   .required = true, .applies_to = only(ShapeType::box)}),
       param<&B::shape, &S::points>({.key = "shape.points", .unit = "m",
                                     .description = "polygon vertices, body frame",
                                     .required = true, .applies_to = only(ShapeType::polygon)}),
+      param<&B::shape, &S::file>({.key = "shape.file",
+                                  .description = "surface mesh file, relative to the case file",
+                                  .required = true, .applies_to = only(ShapeType::mesh)}),
       param<&B::position>({.key = "position", .unit = "m",
-                           .description = "centre (cylinder, box, polygon); keel apex (wedge)",
+                           .description = "centre (cylinder, box, polygon, sphere); keel apex (wedge)",
                            .required = true}),
-      param<&B::angle_deg>({.key = "angle_deg", .unit = "deg", .description = "initial rotation"}),
+      param<&B::angle_deg>({.key = "angle_deg", .unit = "deg", .description = "initial rotation",
+                            .dimensions = in_2d,
+                            .dimension_hint = "a 3D body takes orientation = [roll, pitch, yaw] (deg)"}),
+      param<&B::orientation>({.key = "orientation", .unit = "deg",
+                              .description = "initial [roll, pitch, yaw]", .dimensions = in_3d,
+                              .dimension_hint = "a 2D body takes angle_deg (deg)"}),
       param<&B::density>({.key = "density", .unit = "kg/m^3",
                           .description = "body density (or give mass)", .range = positive()}),
       param<&B::mass>({.key = "mass", .unit = "kg/m",
@@ -193,11 +219,15 @@ std::span<const Param<BodySpec>> body_parameters() {
       param<&B::velocity>({.key = "velocity", .unit = "m/s",
                            .description = "initial (free) or constant (prescribed) velocity"}),
       param<&B::angular_velocity>({.key = "angular_velocity", .unit = "rad/s",
-                                   .description = "initial or constant angular velocity"}),
+                                   .description = "initial or constant angular velocity",
+                                   .dimensions = in_2d}),
+      param<&B::angular_velocity_3d>({.key = "angular_velocity", .unit = "rad/s",
+                                      .description = "initial or constant angular velocity about x, y, z",
+                                      .dimensions = in_3d}),
       param<&B::prescribed, &P::type>({.key = "prescribed.type", .description = "prescribed motion law",
                                        .choices = prescribed_names, .selector = true}),
       param<&B::prescribed, &P::amplitude>({.key = "prescribed.amplitude", .unit = "m",
-                                            .description = "sinusoid: displacement amplitude (x, y)",
+                                            .description = "sinusoid: displacement amplitude",
                                             .applies_to = only(PrescribedType::sinusoid)}),
       param<&B::prescribed, &P::angle_amplitude_deg>(
           {.key = "prescribed.angle_amplitude_deg", .unit = "deg",
@@ -222,7 +252,9 @@ std::span<const Param<BodySpec>> body_parameters() {
                                             .description = "table: [time, rotation or its rate] points",
                                             .applies_to = only(PrescribedType::table)}),
       param<&B::dofs>({.key = "dofs", .description = "free degrees of freedom",
-                       .choices = dof_names}),
+                       .choices = dof_names, .dimensions = in_2d}),
+      param<&B::dofs_3d>({.key = "dofs", .description = "free degrees of freedom",
+                          .choices = dof_3d_names, .dimensions = in_3d}),
       param<&B::centre_of_mass>({.key = "centre_of_mass", .unit = "m",
                                  .description = "centre of mass override, body frame"}),
       param<&B::moment_of_inertia>({.key = "moment_of_inertia", .unit = "kg m^2/m",
@@ -316,6 +348,9 @@ std::span<const Param<GaugeSpec>> gauge_parameters() {
   static constexpr Param<G> params[] = {
       param<&G::name>({.key = "name", .description = "unique gauge name", .required = true}),
       param<&G::x>({.key = "x", .unit = "m", .description = "gauge position", .required = true}),
+      param<&G::y>({.key = "y", .unit = "m", .description = "gauge position across the tank",
+                    .required = true, .dimensions = in_3d,
+                    .dimension_hint = "a 2D gauge takes x only"}),
   };
   return params;
 }

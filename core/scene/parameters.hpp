@@ -2,7 +2,9 @@
 // loader, save_case and the studio's inspector. Each TOML table has a table of
 // Param<T> (key, kind, accessor into T, range, unit, description, choices);
 // defaults come from a default-constructed T. All tables are const data
-// returned by functions; nothing here is global or mutable.
+// returned by functions; nothing here is global or mutable. A key may belong
+// to 2D cases, 3D cases or both (ParamMeta::dimensions); two descriptors of
+// one table may share a key for different dimensions (body.dofs).
 #pragma once
 
 #include <array>
@@ -28,7 +30,7 @@ enum class ParamKind {
   boolean,      // true | false
   string,       // any text
   enumeration,  // one name from `choices`
-  vec2,         // [x, y]
+  vec2,         // [x, y]; a spatial one (ParamMeta::spatial) is [x, y, z] in a 3D case
   flags,        // array of names from `choices`, e.g. dofs = ["x", "rotation"]
   vec2_list,    // array of [x, y] points
 };
@@ -79,7 +81,15 @@ struct EnumRef {
 
 // A reference to one field of a scene struct; the alternative matches the kind.
 using FieldRef = std::variant<double*, std::optional<double>*, int*, bool*, std::string*, EnumRef,
-                              Vec2d*, std::optional<Vec2d>*, std::span<bool>, std::vector<Vec2d>*>;
+                              Vec2d*, std::optional<Vec2d>*, Vec3d*, std::optional<Vec3d>*,
+                              std::span<bool>, std::vector<Vec2d>*>;
+
+// Bits of ParamMeta::dimensions and ParamMeta::choice_dimensions.
+inline constexpr unsigned in_2d = 0b01;
+inline constexpr unsigned in_3d = 0b10;
+inline constexpr unsigned in_both = in_2d | in_3d;
+// The bit of a dimension (2 or 3).
+constexpr unsigned dimension_bit(int dimension) { return dimension == 3 ? in_3d : in_2d; }
 
 // The part of a descriptor that does not depend on the struct type.
 struct ParamMeta {
@@ -91,9 +101,13 @@ struct ParamMeta {
   bool required = false;         // must be given (when it applies)
   bool selector = false;         // this enumeration picks which keys of its table apply
   unsigned applies_to = ~0u;     // bit i: applies when the table's selector is choice i
+  unsigned dimensions = in_both; // in_2d, in_3d or both: the cases the key belongs to
+  std::span<const unsigned> choice_dimensions{};  // per choice (same order); empty: all in both
+  std::string_view dimension_hint{};  // what the other dimension takes instead, for messages
   // Filled in from the field's type by param<>():
   ParamKind kind = ParamKind::number;
   bool optional = false;         // std::optional field: absent key = not set
+  bool spatial = false;          // vec2 of a Vec3d field: as many components as the case has dimensions
 };
 
 // A descriptor for a field of T.
@@ -114,6 +128,24 @@ std::vector<BoundParam> bind(T& object, std::span<const Param<T>> params) {
   std::vector<BoundParam> out;
   out.reserve(params.size());
   for (const Param<T>& p : params) out.push_back({&p, p.ref(object)});
+  return out;
+}
+
+// Whether a key, or its choice i, belongs to cases of this dimension (2 or 3).
+constexpr bool in_dimension(const ParamMeta& m, int dimension) {
+  return (m.dimensions & dimension_bit(dimension)) != 0;
+}
+constexpr bool choice_in_dimension(const ParamMeta& m, std::size_t i, int dimension) {
+  return i >= m.choice_dimensions.size() || (m.choice_dimensions[i] & dimension_bit(dimension)) != 0;
+}
+
+// The descriptors of a dimension bound to one object (save_case, the inspector).
+template <class T>
+std::vector<BoundParam> bind(T& object, std::span<const Param<T>> params, int dimension) {
+  std::vector<BoundParam> out;
+  for (const Param<T>& p : params) {
+    if (in_dimension(p, dimension)) out.push_back({&p, p.ref(object)});
+  }
   return out;
 }
 
@@ -165,7 +197,8 @@ constexpr ParamKind kind_for() {
     return ParamKind::string;
   } else if constexpr (std::is_enum_v<V>) {
     return ParamKind::enumeration;
-  } else if constexpr (std::is_same_v<V, Vec2d> || std::is_same_v<V, std::optional<Vec2d>>) {
+  } else if constexpr (std::is_same_v<V, Vec2d> || std::is_same_v<V, std::optional<Vec2d>> ||
+                       std::is_same_v<V, Vec3d> || std::is_same_v<V, std::optional<Vec3d>>) {
     return ParamKind::vec2;
   } else if constexpr (is_bool_array<V>::value) {
     return ParamKind::flags;
@@ -201,6 +234,7 @@ constexpr Param<detail::object_of<First>> param(ParamMeta meta) {
   using Value = std::remove_cvref_t<decltype(((std::declval<Object&>().*First) .* ... .* Rest))>;
   meta.kind = detail::kind_for<Value>();
   meta.optional = detail::is_optional<Value>::value;
+  meta.spatial = std::is_same_v<Value, Vec3d> || std::is_same_v<Value, std::optional<Vec3d>>;
   return Param<Object>{meta, &detail::field_ref<First, Rest...>};
 }
 

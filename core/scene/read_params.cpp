@@ -76,14 +76,22 @@ bool is_subtable(std::span<const BoundParam> params, std::string_view name) {
                      [&](const BoundParam& p) { return key_group(p.meta->key) == name; });
 }
 
-// Unknown keys in the table and in its inline tables; inline tables must be tables.
+bool contains(const std::vector<std::string_view>& keys, std::string_view key) {
+  return std::find(keys.begin(), keys.end(), key) != keys.end();
+}
+
+// Unknown keys in the table and in its inline tables; inline tables must be
+// tables. `params` are all the table's keys, `active` those of the case's
+// dimension (what a near miss is matched against).
 void check_keys(const toml::table& table, std::span<const BoundParam> params,
-                const std::string& path, LoadContext& ctx) {
+                std::span<const BoundParam> active, const std::string& path, LoadContext& ctx) {
   const std::vector<std::string_view> top = keys_in_group(params, "");
+  const std::vector<std::string_view> top_active = keys_in_group(active, "");
   for (const auto& [k, v] : table) {
     const std::string key = join(path, k.str());
-    if (std::find(top.begin(), top.end(), k.str()) == top.end()) {
-      ctx.fail(ctx.where(k, v), key, "unknown key '" + key + "'" + unknown_key_hint(k.str(), top));
+    if (!contains(top, k.str())) {
+      ctx.fail(ctx.where(k, v), key,
+               "unknown key '" + key + "'" + unknown_key_hint(k.str(), top_active));
     }
     if (!is_subtable(params, k.str())) continue;
     const toml::table* sub = v.as_table();
@@ -92,26 +100,47 @@ void check_keys(const toml::table& table, std::span<const BoundParam> params,
     }
     ctx.record(key, ctx.where(v));
     const std::vector<std::string_view> inner = keys_in_group(params, k.str());
+    const std::vector<std::string_view> inner_active = keys_in_group(active, k.str());
     for (const auto& [k2, v2] : *sub) {
-      if (std::find(inner.begin(), inner.end(), k2.str()) == inner.end()) {
+      if (!contains(inner, k2.str())) {
         const std::string key2 = join(key, k2.str());
         ctx.fail(ctx.where(k2, v2), key2,
-                 "unknown key '" + key2 + "'" + suggestion(k2.str(), inner));
+                 "unknown key '" + key2 + "'" + suggestion(k2.str(), inner_active));
       }
     }
+  }
+}
+
+// Keys given that belong only to the other dimension (no descriptor of this
+// dimension has them): say which dimension and what to use instead.
+void check_dimension(const toml::table* table, std::span<const BoundParam> params,
+                     std::span<const BoundParam> active, const std::string& path,
+                     const LoadContext& ctx, const CaseDimension& dim) {
+  for (const BoundParam& p : params) {
+    const ParamMeta& m = *p.meta;
+    if (in_dimension(m, dim.value)) continue;
+    const bool twin = std::any_of(active.begin(), active.end(),
+                                  [&](const BoundParam& q) { return q.meta->key == m.key; });
+    const Entry given = lookup(table, m.key);
+    if (twin || given.value == nullptr) continue;
+    std::string message = "'" + std::string(m.key) + "' is a " + (dim.value == 3 ? "2D" : "3D") +
+                          " key, but " + dim.this_case();
+    if (!m.dimension_hint.empty()) message += "; " + std::string(m.dimension_hint);
+    ctx.fail(ctx.where(*given.key, *given.value), join(path, m.key), message);
   }
 }
 
 // A key given for another choice of its selector: say which choices it is for.
 [[noreturn]] void fail_not_applicable(std::span<const BoundParam> params, const BoundParam& p,
                                       const Entry& given, const std::string& path,
-                                      const LoadContext& ctx) {
+                                      const LoadContext& ctx, int dimension) {
   const ParamMeta& m = *p.meta;
   const BoundParam& sel = *selector_of(params, key_group(m.key));
   const auto choice = static_cast<std::size_t>(std::get<EnumRef>(sel.ref).value());
   std::vector<std::string_view> for_choices;
   for (std::size_t i = 0; i < sel.meta->choices.size(); ++i) {
-    if (((m.applies_to >> i) & 1u) != 0) for_choices.push_back(sel.meta->choices[i]);
+    const bool here = choice_in_dimension(*sel.meta, i, dimension);
+    if (here && ((m.applies_to >> i) & 1u) != 0) for_choices.push_back(sel.meta->choices[i]);
   }
   ctx.fail(ctx.where(*given.key, *given.value), join(path, m.key),
            "'" + std::string(key_leaf(m.key)) + "' does not apply when " +
@@ -121,13 +150,14 @@ void check_keys(const toml::table& table, std::span<const BoundParam> params,
 
 // Keys given for another choice of the selector, and required keys missing.
 void check_presence(const toml::table* table, std::span<const BoundParam> params,
-                    const std::string& path, const std::string& label, LoadContext& ctx) {
+                    const std::string& path, const std::string& label, LoadContext& ctx,
+                    int dimension) {
   for (const BoundParam& p : params) {
     const ParamMeta& m = *p.meta;
     const std::string key = join(path, m.key);
     const Entry given = lookup(table, m.key);
     const bool applies = param_applies(params, p);
-    if (given.value != nullptr && !applies) fail_not_applicable(params, p, given, path, ctx);
+    if (given.value != nullptr && !applies) fail_not_applicable(params, p, given, path, ctx, dimension);
     if (given.value != nullptr || !m.required || !applies) continue;
     // Missing: name the inline table if that is what is missing.
     const std::string_view group = key_group(m.key);
@@ -139,7 +169,7 @@ void check_presence(const toml::table* table, std::span<const BoundParam> params
     if (!m.unit.empty()) what += ", " + std::string(m.unit);
     ctx.fail(ctx.find(key), key,
              "missing required key '" + std::string(key_leaf(m.key)) + "' in " +
-                 (group.empty() ? label : join(path, group)) + " (" + describe_kind(m) + ": " +
+                 (group.empty() ? label : join(path, group)) + " (" + describe_kind(m, dimension) + ": " +
                  what + ")");
   }
 }
@@ -147,19 +177,25 @@ void check_presence(const toml::table* table, std::span<const BoundParam> params
 }  // namespace
 
 void read_params(const toml::table* table, std::span<const BoundParam> params,
-                 const std::string& path, const std::string& label, LoadContext& ctx) {
+                 const std::string& path, const std::string& label, LoadContext& ctx,
+                 const CaseDimension& dim) {
+  std::vector<BoundParam> active;
+  for (const BoundParam& p : params) {
+    if (in_dimension(*p.meta, dim.value)) active.push_back(p);
+  }
   if (table != nullptr) {
     ctx.record(path, ctx.where(*table));
-    check_keys(*table, params, path, ctx);
+    check_keys(*table, params, active, path, ctx);
   }
-  for (const BoundParam& p : params) {
+  check_dimension(table, params, active, path, ctx, dim);
+  for (const BoundParam& p : active) {
     const Entry given = lookup(table, p.meta->key);
     if (given.value == nullptr) continue;  // keeps the default (optional: not set)
     const std::string key = join(path, p.meta->key);
-    read_value(*given.value, *p.meta, p.ref, key, ctx);
+    read_value(*given.value, *p.meta, p.ref, key, ctx, dim);
     ctx.record(key, ctx.where(*given.value));
   }
-  check_presence(table, params, path, label, ctx);
+  check_presence(table, active, path, label, ctx, dim.value);
 }
 
 }  // namespace flotsam

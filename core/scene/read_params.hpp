@@ -7,6 +7,7 @@
 
 #include <toml++/toml.h>
 
+#include "scene/case_dimension.hpp"
 #include "scene/load_context.hpp"
 #include "scene/parameters.hpp"
 
@@ -14,11 +15,13 @@ namespace flotsam {
 
 // Checks for unknown keys (also inside inline tables such as shape), reads
 // every given key, then checks required keys and keys that do not apply to
-// the table's selector (e.g. shape.type). `table` may be null (not given);
-// `path` is the dotted path ("fluid", "body.wedge", "water[1]"), `label` how
-// the table is written ("[fluid]", "[[body]]").
+// the table's selector (e.g. shape.type). Keys of the other dimension than
+// `dim` are errors that say which dimension they belong to. `table` may be
+// null (not given); `path` is the dotted path ("fluid", "body.wedge",
+// "water[1]"), `label` how the table is written ("[fluid]", "[[body]]").
 void read_params(const toml::table* table, std::span<const BoundParam> params,
-                 const std::string& path, const std::string& label, LoadContext& ctx);
+                 const std::string& path, const std::string& label, LoadContext& ctx,
+                 const CaseDimension& dim);
 
 // Suffix for an unknown key `leaf` among `candidates`: "; did you mean 'x'?",
 // "; 'leaf' belongs in [tank]" or "; expected one of: ...". With

@@ -1,4 +1,6 @@
-// The top level of a case file: known tables only, each read by its descriptors.
+// The top level of a case file: known tables only, each read by its
+// descriptors in the case's dimension (found first, from case.dimension or
+// tank.size), with that dimension's defaults.
 #include "scene/read_scene.hpp"
 
 #include <algorithm>
@@ -6,6 +8,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "scene/case_dimension.hpp"
 #include "scene/parameters.hpp"
 #include "scene/read_params.hpp"
 #include "scene/read_value.hpp"
@@ -39,19 +42,19 @@ void check_tables(const toml::table& root, const LoadContext& ctx) {
 // A single table: absent means all defaults.
 template <class T>
 void read_single(const toml::node* node, const TableInfo& info, T& out,
-                 std::span<const Param<T>> params, LoadContext& ctx) {
+                 std::span<const Param<T>> params, LoadContext& ctx, const CaseDimension& dim) {
   const std::string name(info.name);
   if (node != nullptr && !node->is_table()) {
     ctx.fail(ctx.where(*node), name, "expected a table [" + name + "], got " + type_name(*node));
   }
   read_params(node != nullptr ? node->as_table() : nullptr, bind(out, params), name,
-              "[" + name + "]", ctx);
+              "[" + name + "]", ctx, dim);
 }
 
 // An array of tables; elements are named by their name key where they have one.
 template <class T>
 void read_array(const toml::node* node, const TableInfo& info, std::vector<T>& out,
-                std::span<const Param<T>> params, LoadContext& ctx) {
+                std::span<const Param<T>> params, LoadContext& ctx, const CaseDimension& dim) {
   out.clear();
   if (node == nullptr) return;
   const std::string name(info.name);
@@ -69,7 +72,7 @@ void read_array(const toml::node* node, const TableInfo& info, std::vector<T>& o
         name_node != nullptr && name_node->is_string() ? name_node->as_string()->get() : "";
     T& item = out.emplace_back();
     read_params(&element, bind(item, params), element_path(name, i, element_name),
-                "[[" + name + "]]", ctx);
+                "[[" + name + "]]", ctx, dim);
     if constexpr (requires { item.source_location; }) {
       item.source_location = ctx.where(element).str();
     }
@@ -80,17 +83,18 @@ void read_array(const toml::node* node, const TableInfo& info, std::vector<T>& o
 
 Scene read_scene(const toml::table& root, LoadContext& ctx) {
   check_tables(root, ctx);
-  Scene scene;
+  const CaseDimension dim = find_dimension(root, ctx);
+  Scene scene = make_scene(dim.value);  // gravity down the last axis unless given
   for_each_table(scene, [&](const TableInfo& info, auto& member, auto params) {
     using M = std::remove_cvref_t<decltype(member)>;
     const toml::node* node = root.get(info.name);
     if constexpr (is_vector<M>::value) {
-      read_array(node, info, member, params, ctx);
+      read_array(node, info, member, params, ctx, dim);
     } else if constexpr (is_optional<M>::value) {
       member.reset();
-      if (node != nullptr) read_single(node, info, member.emplace(), params, ctx);
+      if (node != nullptr) read_single(node, info, member.emplace(), params, ctx, dim);
     } else {
-      read_single(node, info, member, params, ctx);
+      read_single(node, info, member, params, ctx, dim);
     }
   });
   return scene;

@@ -1,5 +1,6 @@
-// One value per kind: number, integer, boolean, string, enumeration, vec2,
-// flags, vec2_list. Errors say what was expected and what was found.
+// One value per kind: number, integer, boolean, string, enumeration, vec2
+// (a spatial one with as many components as the case has dimensions), flags,
+// vec2_list. Errors say what was expected and what was found.
 #include "scene/read_value.hpp"
 
 #include <algorithm>
@@ -43,6 +44,7 @@ struct Reader {
   const ParamMeta& meta;
   const std::string& key;
   const LoadContext& ctx;
+  const CaseDimension& dim;
 
   [[noreturn]] void fail(const toml::node& at, const std::string& message) const {
     ctx.fail(ctx.where(at), key, message);
@@ -95,20 +97,36 @@ struct Reader {
     return s->get();
   }
 
-  // Index of a name in meta.choices, with a suggestion when it is not there.
+  // The names of meta.choices that belong to this case's dimension.
+  std::vector<std::string_view> choices() const {
+    std::vector<std::string_view> out;
+    for (std::size_t i = 0; i < meta.choices.size(); ++i) {
+      if (choice_in_dimension(meta, i, dim.value)) out.push_back(meta.choices[i]);
+    }
+    return out;
+  }
+
+  // Index of a name in meta.choices, with a suggestion when it is not there
+  // and the dimension it is for when it is not this case's.
   int choice(const toml::node& n) const {
+    const std::vector<std::string_view> allowed = choices();
     const auto* s = n.as_string();
-    if (s == nullptr) wrong_type(n, "a string, one of " + quoted_list(meta.choices));
+    if (s == nullptr) wrong_type(n, "a string, one of " + quoted_list(allowed));
     const std::string& name = s->get();
     const auto it = std::find(meta.choices.begin(), meta.choices.end(), name);
     if (it == meta.choices.end()) {
-      std::string message = "expected one of " + quoted_list(meta.choices) + ", got \"" + name + '"';
-      if (const auto near = nearest_key(name, meta.choices)) {
+      std::string message = "expected one of " + quoted_list(allowed) + ", got \"" + name + '"';
+      if (const auto near = nearest_key(name, allowed)) {
         message += "; did you mean '" + std::string(*near) + "'?";
       }
       fail(n, message);
     }
-    return static_cast<int>(it - meta.choices.begin());
+    const auto i = static_cast<std::size_t>(it - meta.choices.begin());
+    if (!choice_in_dimension(meta, i, dim.value)) {
+      fail(n, "\"" + name + "\" is for " + (dim.value == 3 ? "2D" : "3D") + " cases only, but " +
+                  dim.this_case() + "; expected one of " + quoted_list(allowed));
+    }
+    return static_cast<int>(i);
   }
 
   const toml::array& array(const toml::node& n, const std::string& expected) const {
@@ -124,6 +142,24 @@ struct Reader {
                   std::to_string(a.size()) + (a.size() == 1 ? " element" : " elements"));
     }
     return {number(a[0]), number(a[1])};
+  }
+
+  // A spatial vector: as many components as the case has dimensions (z = 0 in 2D).
+  Vec3d vector(const toml::node& n) const {
+    const std::string expected =
+        dim.value == 3 ? "an array of 3 numbers [x, y, z]" : "an array of 2 numbers [x, y]";
+    const toml::array& a = array(n, expected);
+    const std::size_t count = a.size();
+    if (count != static_cast<std::size_t>(dim.value)) {
+      if (!dim.reason.empty() && (count == 2 || count == 3)) {
+        fail(n, key + " has " + std::to_string(count) + " components but " + dim.this_case());
+      }
+      fail(n, "expected " + expected + ", got an array of " + std::to_string(count) +
+                  (count == 1 ? " element" : " elements"));
+    }
+    Vec3d v{0.0, 0.0, 0.0};
+    for (std::size_t i = 0; i < count; ++i) v[i] = number(a[i]);
+    return v;
   }
 
   // Flags: listed names are true, the others false.
@@ -148,8 +184,8 @@ struct Reader {
 }  // namespace
 
 void read_value(const toml::node& node, const ParamMeta& meta, const FieldRef& ref,
-                const std::string& key, const LoadContext& ctx) {
-  const Reader r{meta, key, ctx};
+                const std::string& key, const LoadContext& ctx, const CaseDimension& dim) {
+  const Reader r{meta, key, ctx, dim};
   std::visit(overloaded{
                  [&](double* p) { *p = r.number(node); },
                  [&](std::optional<double>* p) { *p = r.number(node); },
@@ -159,6 +195,8 @@ void read_value(const toml::node& node, const ParamMeta& meta, const FieldRef& r
                  [&](const EnumRef& e) { e.assign(r.choice(node)); },
                  [&](Vec2d* p) { *p = r.vec2(node); },
                  [&](std::optional<Vec2d>* p) { *p = r.vec2(node); },
+                 [&](Vec3d* p) { *p = r.vector(node); },
+                 [&](std::optional<Vec3d>* p) { *p = r.vector(node); },
                  [&](std::span<bool> flags) { r.flags(node, flags); },
                  [&](std::vector<Vec2d>* p) { *p = r.vec2_list(node); },
              },

@@ -1,6 +1,8 @@
 // Scene: the plain, editable description of a case (what a case file says and
-// what the studio edits). SI units, y up, 2D. Every field has its default here;
-// the case-file keys are in ../shared/design.md and core/scene/parameters.cpp.
+// what the studio edits). SI units; 2D (y up) or 3D (z up). Every field has its
+// default here; the case-file keys are in ../shared/design.md and
+// core/scene/parameters.cpp. Spatial vectors are Vec3d in both dimensions: in
+// 2D their component [2] is 0 and never written.
 #pragma once
 
 #include <array>
@@ -10,7 +12,18 @@
 
 namespace flotsam {
 
-using Vec2d = std::array<double, 2>;  // (x, y), m or m/s
+using Vec2d = std::array<double, 2>;  // (x, y), m or m/s; also [from, to] ranges and [t, value] points
+using Vec3d = std::array<double, 3>;  // (x, y, z), m or m/s; z = 0 in 2D
+
+// The (x, y) part of a vector, for code that is 2D only.
+constexpr Vec2d xy(const Vec3d& v) { return {v[0], v[1]}; }
+// A 2D vector as a scene vector (z = 0).
+constexpr Vec3d xyz(const Vec2d& v) { return {v[0], v[1], 0.0}; }
+
+// Gravity when a case does not give it: down is -y in 2D, -z in 3D.
+constexpr Vec3d default_gravity(int dimension) {
+  return dimension == 3 ? Vec3d{0.0, 0.0, -9.81} : Vec3d{0.0, -9.81, 0.0};
+}
 
 enum class KernelType { wendland, cubic };
 enum class LatticeType { hexagonal, square };
@@ -20,7 +33,7 @@ enum class IntegratorType { symplectic, verlet };
 enum class ShiftingModel { none, fickian, sun_2017 };
 enum class WallModel { dynamic, adami_2012 };
 enum class InitialFlowType { none, taylor_green, progressive_wave };
-enum class ShapeType { wedge, cylinder, box, polygon };
+enum class ShapeType { wedge, cylinder, box, polygon, sphere, mesh };  // polygon 2D only; sphere, mesh 3D only
 enum class MotionType { free, prescribed, fixed };
 enum class PaddleType { piston, flap };
 enum class PrescribedType { constant, sinusoid, table };
@@ -30,6 +43,7 @@ enum class ReferenceKind { dam_break_front, hydrostatic_pressure, floating_equil
 // [case]
 struct CaseSettings {
   std::string name = "case";
+  int dimension = 2;             // 2 or 3; in a file, optional: else the length of tank.size
   double end_time = 1.0;         // s
   double output_interval = 0.02; // s between recorded frames and CSV rows
 };
@@ -62,7 +76,7 @@ struct FluidSettings {
   // particles rearrange, releasing energy); the hexagonal one is stable.
   LatticeType lattice = LatticeType::hexagonal;
   double density = 1000.0;     // rest density rho0, kg/m^3
-  Vec2d gravity{0.0, -9.81};   // m/s^2
+  Vec3d gravity = default_gravity(2);  // m/s^2 (the loader uses default_gravity(dimension))
   KernelType kernel = KernelType::wendland;
   double smoothing = 1.3;      // h / spacing
   double sound_speed = 0.0;    // c0, m/s; 0 = automatic (10 x largest expected speed)
@@ -82,19 +96,20 @@ struct FluidSettings {
   double cfl = 0.2;            // Courant number of the variable time step, -
 };
 
-// [tank]: walls at x = 0, x = size[0], y = 0; open top. A periodic direction
-// has no walls: the domain wraps over [0, size[d]).
+// [tank]: walls at x = 0, x = size[0], y = 0 (2D; 3D also y = size[1] and
+// z = 0); open top. A periodic direction has no walls: the domain wraps over
+// [0, size[d]). The number of components of size is the case's dimension.
 struct TankSettings {
-  Vec2d size{3.0, 2.5};            // m
+  Vec3d size{3.0, 2.5, 0.0};       // m (2D: width, height; 3D: length x, breadth y, height z)
   double water_depth = 0.0;        // still water up to this height, m (0: none)
-  std::array<bool, 2> periodic{false, false};  // case key: periodic = ["x", "y"]
+  std::array<bool, 3> periodic{false, false, false};  // case key: periodic = ["x", "y"] ("z" in 3D)
 };
 
 // [[water]]: an extra rectangle of water (e.g. a dam-break column)
 struct WaterBlock {
-  Vec2d min{0.0, 0.0};  // m
-  Vec2d max{0.0, 0.0};  // m
-  Vec2d velocity{0.0, 0.0};  // initial velocity, m/s
+  Vec3d min{0.0, 0.0, 0.0};  // m
+  Vec3d max{0.0, 0.0, 0.0};  // m
+  Vec3d velocity{0.0, 0.0, 0.0};  // initial velocity, m/s
 };
 
 // [initial_flow]: an analytic initial velocity/pressure field over all water
@@ -107,19 +122,23 @@ struct InitialFlow {
 // [[body]].shape
 struct ShapeSpec {
   ShapeType type = ShapeType::cylinder;
-  double diameter = 0.5;        // cylinder, m
+  double diameter = 0.5;        // cylinder, sphere, m
   double deadrise_deg = 30.0;   // wedge, deg
   double breadth = 0.5;         // wedge, m
   double height = 0.2;          // wedge, m
-  Vec2d size{0.5, 0.3};         // box, m
-  std::vector<Vec2d> points;    // polygon, body frame, m
+  Vec3d size{0.5, 0.3, 0.0};    // box, m
+  std::vector<Vec2d> points;    // polygon (2D), body frame, m
+  double length = 1.0;          // 3D cylinder (along axis), 3D wedge (extruded along y), m
+  Vec3d axis{0.0, 1.0, 0.0};    // 3D cylinder axis, body frame
+  std::string file;             // 3D mesh: surface file as written in the case (relative to it)
+  std::string resolved_file;    // the same resolved against the case file's folder (not a key)
 };
 
 // [[body]].prescribed: the law of a body with motion = "prescribed"
 // (bodies/prescribed_motion.hpp); "constant" moves at `velocity`.
 struct PrescribedSpec {
   PrescribedType type = PrescribedType::constant;
-  Vec2d amplitude{0.0, 0.0};        // sinusoid: displacement amplitude, m
+  Vec3d amplitude{0.0, 0.0, 0.0};   // sinusoid: displacement amplitude, m
   double angle_amplitude_deg = 0.0; // sinusoid: rotation amplitude, deg
   double period = 1.0;              // sinusoid, s
   double phase_deg = 0.0;           // sinusoid, deg
@@ -131,16 +150,19 @@ struct PrescribedSpec {
 struct BodySpec {
   std::string name;
   ShapeSpec shape;
-  Vec2d position{0.0, 0.0};      // centre (cylinder, box, polygon origin); keel apex (wedge), m
-  double angle_deg = 0.0;        // initial rotation, deg
+  Vec3d position{0.0, 0.0, 0.0}; // centre (cylinder, box, polygon origin, sphere); keel apex (wedge), m
+  double angle_deg = 0.0;        // 2D: initial rotation, deg
+  Vec3d orientation{0.0, 0.0, 0.0};  // 3D: initial [roll, pitch, yaw], deg
   std::optional<double> density; // kg/m^3   (exactly one of density, mass)
   std::optional<double> mass;    // kg per metre of width
   MotionType motion = MotionType::free;
-  Vec2d velocity{0.0, 0.0};      // initial (free) or constant (prescribed) velocity, m/s
-  double angular_velocity = 0.0; // rad/s
+  Vec3d velocity{0.0, 0.0, 0.0}; // initial (free) or constant (prescribed) velocity, m/s
+  double angular_velocity = 0.0; // 2D: rad/s
+  Vec3d angular_velocity_3d{0.0, 0.0, 0.0};  // 3D: about x, y, z, rad/s (case key angular_velocity)
   PrescribedSpec prescribed;     // motion law (prescribed)
-  std::array<bool, 3> dofs{true, true, true};  // free x, y, rotation
-  std::optional<Vec2d> centre_of_mass;     // body frame override, m
+  std::array<bool, 3> dofs{true, true, true};  // 2D: free x, y, rotation
+  std::array<bool, 6> dofs_3d{true, true, true, true, true, true};  // 3D: x, y, z, roll, pitch, yaw (case key dofs)
+  std::optional<Vec3d> centre_of_mass;     // body frame override, m
   std::optional<double> moment_of_inertia; // kg m^2 per metre override
   std::string source_location;   // "file:line:column" of the [[body]] table, for messages
 };
@@ -148,8 +170,8 @@ struct BodySpec {
 // [[mooring]]
 struct MooringSpec {
   std::string body;
-  Vec2d anchor{0.0, 0.0};      // world frame, m
-  Vec2d attachment{0.0, 0.0};  // body frame, m
+  Vec3d anchor{0.0, 0.0, 0.0};      // world frame, m
+  Vec3d attachment{0.0, 0.0, 0.0};  // body frame, m
   double slack = 0.0;          // extension before the spring bites, m
   double stiffness = 0.0;      // N/m per metre of width
   double damping = 0.0;        // N s/m per metre of width
@@ -186,12 +208,13 @@ struct GaugeSpec {
   std::string name;
   double x = 0.0;  // m
   std::string source_location;
+  double y = 0.0;  // 3D only, m (last: {name, x, source_location} initialisers stay 2D)
 };
 
 // [[probe]]
 struct ProbeSpec {
   std::string name;
-  Vec2d position{0.0, 0.0};  // m
+  Vec3d position{0.0, 0.0, 0.0};  // m
   std::string source_location;
 };
 
@@ -222,6 +245,18 @@ struct Scene {
   std::vector<GaugeSpec> gauges;
   std::vector<ProbeSpec> probes;
   std::optional<ReferenceSpec> reference;
+
+  int dimension() const { return case_settings.dimension; }
 };
+
+// An empty scene of the given dimension (2 or 3) with that dimension's
+// defaults: gravity down the last axis and a tank of that many sides.
+inline Scene make_scene(int dimension) {
+  Scene s;
+  s.case_settings.dimension = dimension;
+  s.fluid.gravity = default_gravity(dimension);
+  if (dimension == 3) s.tank.size = {3.0, 1.0, 2.5};
+  return s;
+}
 
 }  // namespace flotsam

@@ -101,14 +101,17 @@ std::string describe_range(const Range& r) {
   return "";
 }
 
-std::string describe_kind(const ParamMeta& p) {
+std::string describe_kind(const ParamMeta& p, int dimension) {
   switch (p.kind) {
     case ParamKind::number: return "a number";
     case ParamKind::integer: return "an integer";
     case ParamKind::boolean: return "true or false";
     case ParamKind::string: return "a string";
     case ParamKind::enumeration: return "one of " + quoted_list(p.choices);
-    case ParamKind::vec2: return "an array of 2 numbers";
+    case ParamKind::vec2:
+      if (!p.spatial || dimension == 2) return "an array of 2 numbers";
+      if (dimension == 3) return "an array of 3 numbers";
+      return "an array of 2 (2D) or 3 (3D) numbers";
     case ParamKind::flags: return "an array of names from " + quoted_list(p.choices);
     case ParamKind::vec2_list: return "an array of [x, y] points";
   }

@@ -29,6 +29,7 @@ std::string quoted_list(std::span<const std::string_view> names);
 std::string describe_range(const Range& r);
 
 // What a parameter's value should look like: "a number", "an array of 2 numbers", ...
-std::string describe_kind(const ParamMeta& p);
+// (a spatial vector's length in a case of `dimension` 2 or 3; 0: either).
+std::string describe_kind(const ParamMeta& p, int dimension = 0);
 
 }  // namespace flotsam

@@ -1,6 +1,6 @@
 // Cross-field validation: tank and water, resolution, bodies, moorings,
 // paddles, damping zones, beach, gauges and probes, and that the case has
-// what its [reference] measure needs.
+// what its [reference] measure needs. In 2D or 3D: the last axis is up.
 #include "scene/validate.hpp"
 
 #include <algorithm>
@@ -41,14 +41,47 @@ std::string approx(double v) {
   return buf.data();
 }
 
-// An axis-aligned box [lo, hi].
+// A vector with the case's number of components: "[1, 2]" or "[1, 2, 3]".
+std::string fmt(const Vec3d& v, std::size_t dimension) {
+  std::string out = "[";
+  for (std::size_t d = 0; d < dimension; ++d) {
+    if (d > 0) out += ", ";
+    out += fmt(v[d]);
+  }
+  out += ']';
+  return out;
+}
+
+// An axis-aligned box [lo, hi] in the case's dimension.
 struct Box {
-  Vec2d lo{0.0, 0.0};
-  Vec2d hi{0.0, 0.0};
+  Vec3d lo{0.0, 0.0, 0.0};
+  Vec3d hi{0.0, 0.0, 0.0};
+  std::size_t dimension = 2;
   std::string str() const {
-    std::string out = fmt(Vec2d{lo[0], hi[0]});
-    out += " x ";
-    out += fmt(Vec2d{lo[1], hi[1]});
+    std::string out;
+    for (std::size_t d = 0; d < dimension; ++d) {
+      if (d > 0) out += " x ";
+      out += fmt(Vec2d{lo[d], hi[d]});
+    }
+    return out;
+  }
+};
+
+// A body's rotation in 3D from orientation = [roll, pitch, yaw] (deg):
+// R = Rz(yaw) Ry(pitch) Rx(roll), applied to body-frame points.
+struct Rotation3 {
+  std::array<Vec3d, 3> m{};
+  explicit Rotation3(const Vec3d& deg) {
+    const double k = std::numbers::pi / 180.0;
+    const double cr = std::cos(deg[0] * k), sr = std::sin(deg[0] * k);
+    const double cp = std::cos(deg[1] * k), sp = std::sin(deg[1] * k);
+    const double cy = std::cos(deg[2] * k), sy = std::sin(deg[2] * k);
+    m = {Vec3d{cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr},
+         Vec3d{sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr}, Vec3d{-sp, cp * sr, cp * cr}};
+  }
+  Vec3d operator()(const Vec3d& p) const {
+    Vec3d out{};
+    for (std::size_t i = 0; i < 3; ++i) out[i] = m[i][0] * p[0] + m[i][1] * p[1] + m[i][2] * p[2];
     return out;
   }
 };
@@ -56,38 +89,52 @@ struct Box {
 struct Checker {
   const Scene& s;
   const LoadContext& ctx;
-  Box tank{{0.0, 0.0}, s.tank.size};
-  double eps = 1e-9 * std::max(s.tank.size[0], s.tank.size[1]);
+  std::size_t dim = s.dimension() == 3 ? 3 : 2;
+  std::size_t up = dim - 1;  // the vertical axis: y in 2D, z in 3D
+  Box tank{{0.0, 0.0, 0.0}, s.tank.size, dim};
+  double eps = 1e-9 * *std::max_element(s.tank.size.begin(), s.tank.size.begin() + static_cast<std::ptrdiff_t>(dim));
 
   [[noreturn]] void fail(const std::string& key, const std::string& message) const {
     ctx.fail(ctx.find(key), key, message);
   }
-  bool inside(const Vec2d& p) const {
-    return p[0] >= -eps && p[1] >= -eps && p[0] <= tank.hi[0] + eps && p[1] <= tank.hi[1] + eps;
+  std::string fmt(const Vec3d& v) const { return flotsam::fmt(v, dim); }
+  static std::string fmt(double v) { return flotsam::fmt(v); }
+  static std::string fmt(const Vec2d& v) { return flotsam::fmt(v); }
+  bool inside(const Vec3d& p) const {
+    for (std::size_t d = 0; d < dim; ++d) {
+      if (p[d] < -eps || p[d] > tank.hi[d] + eps) return false;
+    }
+    return true;
   }
   bool inside(const Box& b) const { return inside(b.lo) && inside(b.hi); }
   bool inside_x(double x) const { return x >= -eps && x <= tank.hi[0] + eps; }
+  double height() const { return s.tank.size[up]; }
 
   // Depth, resolution and the water blocks.
   void tank_and_water() const {
-    const double height = s.tank.size[1];
+    const double height = s.tank.size[up];
     if (s.tank.water_depth > height) {
       fail("tank.water_depth", "water deeper than the tank: water_depth " +
                                    fmt(s.tank.water_depth) + " > tank height " + fmt(height));
     }
-    for (std::size_t d = 0; d < 2; ++d) {
+    constexpr std::array<std::string_view, 2> sides_2d{"width ", "height "};
+    constexpr std::array<std::string_view, 3> sides_3d{"length ", "breadth ", "height "};
+    for (std::size_t d = 0; d < dim; ++d) {
       const double n = s.tank.size[d] / s.fluid.spacing;
       if (n < min_spacings_per_side) {
         fail("fluid.spacing", "spacing " + fmt(s.fluid.spacing) + " is too coarse for the tank: " +
-                                  (d == 0 ? "width " : "height ") + fmt(s.tank.size[d]) +
+                                  std::string(dim == 3 ? sides_3d[d] : sides_2d[d]) + fmt(s.tank.size[d]) +
                                   " m is only " + approx(n) + " spacings (need at least 4)");
       }
     }
     for (std::size_t i = 0; i < s.water.size(); ++i) {
       const WaterBlock& w = s.water[i];
       const std::string path = element_path("water", i, "");
-      if (!(w.min[0] < w.max[0] && w.min[1] < w.max[1])) {
-        fail(path + ".max", "max must be greater than min in x and in y: min " + fmt(w.min) +
+      bool ordered = true;
+      for (std::size_t d = 0; d < dim; ++d) ordered = ordered && w.min[d] < w.max[d];
+      if (!ordered) {
+        fail(path + ".max", std::string("max must be greater than min in ") +
+                                (dim == 3 ? "x, y and z" : "x and in y") + ": min " + fmt(w.min) +
                                 ", max " + fmt(w.max));
       }
       if (!inside(w.min)) fail(path + ".min", "min " + fmt(w.min) + " is outside the tank " + tank.str());
@@ -98,14 +145,14 @@ struct Checker {
     }
   }
 
-  // World bounding box of a body at its initial position and angle.
-  static Box bounds(const BodySpec& b) {
+  // World bounding box of a 2D body at its initial position and angle.
+  static Box bounds_2d(const BodySpec& b) {
     const ShapeSpec& sh = b.shape;
     std::vector<Vec2d> corners;
     switch (sh.type) {
       case ShapeType::cylinder: {
         const double r = 0.5 * sh.diameter;
-        return {{b.position[0] - r, b.position[1] - r}, {b.position[0] + r, b.position[1] + r}};
+        return {{b.position[0] - r, b.position[1] - r, 0.0}, {b.position[0] + r, b.position[1] + r, 0.0}, 2};
       }
       case ShapeType::box: {
         const double hx = 0.5 * sh.size[0], hy = 0.5 * sh.size[1];
@@ -119,11 +166,13 @@ struct Checker {
         break;
       }
       case ShapeType::polygon: corners = sh.points; break;
+      case ShapeType::sphere:  // 3D only (the loader refuses them in 2D)
+      case ShapeType::mesh: corners = {{0.0, 0.0}}; break;
     }
     const double a = b.angle_deg * std::numbers::pi / 180.0;
     const double c = std::cos(a), sn = std::sin(a);
     constexpr double inf = std::numeric_limits<double>::infinity();
-    Box box{{inf, inf}, {-inf, -inf}};
+    Box box{{inf, inf, 0.0}, {-inf, -inf, 0.0}, 2};
     for (const Vec2d& p : corners) {
       const Vec2d w{b.position[0] + c * p[0] - sn * p[1], b.position[1] + sn * p[0] + c * p[1]};
       for (std::size_t d = 0; d < 2; ++d) {
@@ -133,6 +182,58 @@ struct Checker {
     }
     return box;
   }
+
+  // World bounding box of a 3D body at its initial position and orientation.
+  // A mesh's extent is not known before its file is read: its position only.
+  static Box bounds_3d(const BodySpec& b) {
+    const ShapeSpec& sh = b.shape;
+    const Rotation3 rotate(b.orientation);
+    Box box{b.position, b.position, 3};
+    const auto extend = [&](const Vec3d& offset) {
+      for (std::size_t d = 0; d < 3; ++d) {
+        box.lo[d] = std::min(box.lo[d], b.position[d] + offset[d]);
+        box.hi[d] = std::max(box.hi[d], b.position[d] + offset[d]);
+      }
+    };
+    const auto extend_corners = [&](const Vec3d& lo, const Vec3d& hi) {
+      for (unsigned c = 0; c < 8; ++c) {
+        extend(rotate({(c & 1u) ? hi[0] : lo[0], (c & 2u) ? hi[1] : lo[1], (c & 4u) ? hi[2] : lo[2]}));
+      }
+    };
+    switch (sh.type) {
+      case ShapeType::sphere: {
+        const double r = 0.5 * sh.diameter;
+        extend({-r, -r, -r});
+        extend({r, r, r});
+        break;
+      }
+      case ShapeType::box:
+        extend_corners({-0.5 * sh.size[0], -0.5 * sh.size[1], -0.5 * sh.size[2]},
+                       {0.5 * sh.size[0], 0.5 * sh.size[1], 0.5 * sh.size[2]});
+        break;
+      case ShapeType::cylinder: {
+        // The exact box of a cylinder along unit axis a: |a_i| l/2 + r sqrt(1 - a_i^2)
+        const double n = std::hypot(sh.axis[0], sh.axis[1], sh.axis[2]);
+        const Vec3d a = rotate({sh.axis[0] / n, sh.axis[1] / n, sh.axis[2] / n});
+        const double r = 0.5 * sh.diameter;
+        Vec3d e{};
+        for (std::size_t d = 0; d < 3; ++d) {
+          e[d] = std::abs(a[d]) * 0.5 * sh.length + r * std::sqrt(std::max(0.0, 1.0 - a[d] * a[d]));
+        }
+        extend({-e[0], -e[1], -e[2]});
+        extend(e);
+        break;
+      }
+      case ShapeType::wedge:  // the 2D section in x-z, extruded along y
+        extend_corners({-0.5 * sh.breadth, -0.5 * sh.length, 0.0}, {0.5 * sh.breadth, 0.5 * sh.length, sh.height});
+        break;
+      case ShapeType::polygon:  // 2D only (the loader refuses them in 3D)
+      case ShapeType::mesh: break;
+    }
+    return box;
+  }
+
+  Box bounds(const BodySpec& b) const { return dim == 3 ? bounds_3d(b) : bounds_2d(b); }
 
   static double polygon_area(const std::vector<Vec2d>& p) {
     double twice = 0.0;
@@ -156,6 +257,10 @@ struct Checker {
       }
       if (b.density && b.mass) fail(path + ".mass", "give density or mass, not both");
       if (!b.density && !b.mass) fail(path, "give the body's density or its mass (exactly one)");
+      if (dim == 3 && b.shape.type == ShapeType::cylinder &&
+          !(std::hypot(b.shape.axis[0], b.shape.axis[1], b.shape.axis[2]) > 0.0)) {
+        fail(path + ".shape.axis", "a cylinder's axis must not be zero, got " + fmt(b.shape.axis));
+      }
       if (b.shape.type == ShapeType::polygon) {
         if (b.shape.points.size() < 3) {
           fail(path + ".shape.points", "a polygon needs at least 3 points, got " +
@@ -211,9 +316,9 @@ struct Checker {
       const PaddleSpec& p = s.paddles[i];
       const std::string path = element_path("paddle", i, "");
       if (!inside_x(p.x)) fail(path + ".x", "x = " + fmt(p.x) + " is outside the tank " + width);
-      if (p.type == PaddleType::flap && p.hinge_y > s.tank.size[1]) {
+      if (p.type == PaddleType::flap && p.hinge_y > height()) {
         fail(path + ".hinge_y", "hinge_y " + fmt(p.hinge_y) + " is above the tank height " +
-                                    fmt(s.tank.size[1]));
+                                    fmt(height()));
       }
     }
     for (std::size_t i = 0; i < s.damping_zones.size(); ++i) {
@@ -232,15 +337,17 @@ struct Checker {
       if (!(s.tank.water_depth > 0.0)) {
         fail("initial_flow.type", "a progressive wave needs still water: tank.water_depth > 0");
       }
-      if (!(s.fluid.gravity[1] < 0.0) || s.fluid.gravity[0] != 0.0) {
-        fail("initial_flow.type", "a progressive wave needs gravity straight down: fluid.gravity = [0, -g], got " +
-                                      fmt(s.fluid.gravity));
+      const Vec3d& g = s.fluid.gravity;
+      const bool down = dim == 3 ? g[2] < 0.0 && g[0] == 0.0 && g[1] == 0.0 : g[1] < 0.0 && g[0] == 0.0;
+      if (!down) {
+        fail("initial_flow.type", std::string("a progressive wave needs gravity straight down: fluid.gravity = ") +
+                                      (dim == 3 ? "[0, 0, -g]" : "[0, -g]") + ", got " + fmt(g));
       }
       const double a = s.initial_flow.amplitude;
-      if (!(a < 0.5 * s.tank.water_depth) || s.tank.water_depth + a > s.tank.size[1]) {
+      if (!(a < 0.5 * s.tank.water_depth) || s.tank.water_depth + a > height()) {
         fail("initial_flow.amplitude", "amplitude " + fmt(a) + " must be under half the water depth " +
                                            fmt(s.tank.water_depth) + " and its crest under the tank top " +
-                                           fmt(s.tank.size[1]));
+                                           fmt(height()));
       }
     }
     if (s.beach && !(s.beach->toe_x >= 0.0 && s.beach->toe_x < s.tank.size[0])) {
@@ -270,6 +377,10 @@ struct Checker {
       if (!inside_x(g.x)) {
         fail(element_path("gauge", i, g.name) + ".x",
              "x = " + fmt(g.x) + " is outside the tank [0, " + fmt(s.tank.size[0]) + "]");
+      }
+      if (dim == 3 && !(g.y >= -eps && g.y <= s.tank.size[1] + eps)) {
+        fail(element_path("gauge", i, g.name) + ".y",
+             "y = " + fmt(g.y) + " is outside the tank [0, " + fmt(s.tank.size[1]) + "]");
       }
     }
     for (std::size_t i = 0; i < s.probes.size(); ++i) {

@@ -36,6 +36,8 @@ const char* shape_base_name(ShapeType t) {
     case ShapeType::box: return "box";
     case ShapeType::wedge: return "wedge";
     case ShapeType::polygon: return "polygon";
+    case ShapeType::sphere: return "sphere";
+    case ShapeType::mesh: return "mesh";
   }
   return "body";
 }
@@ -98,8 +100,10 @@ std::size_t SceneEditor::add_body(ShapeType type, Vec2d position) {
       b.shape.height = 0.6 * d;
       break;
     case ShapeType::polygon: b.shape.points = {{-0.5 * d, -0.3 * d}, {0.5 * d, -0.3 * d}, {0.0, 0.4 * d}}; break;
+    case ShapeType::sphere: b.shape.diameter = d; break;  // 3D shapes: the 2D editor does not offer them
+    case ShapeType::mesh: break;
   }
-  b.position = position;
+  b.position = xyz(position);
   b.density = 500.0;
   scene_.bodies.push_back(std::move(b));
   selection_ = Selection{ObjectKind::body, scene_.bodies.size() - 1};
@@ -129,11 +133,11 @@ std::size_t SceneEditor::add_mooring(std::size_t body, Vec2d anchor) {
   const BodySpec& b = scene_.bodies.at(body);
   MooringSpec m;
   m.body = b.name;
-  m.anchor = anchor;
+  m.anchor = xyz(anchor);
   // Attached where the outline comes nearest the anchor (body frame)
   const std::vector<Vec2d> outline = body_outline(b);
   double best = INFINITY, xmin = INFINITY, xmax = -INFINITY;
-  Vec2d at = b.position;
+  Vec2d at = xy(b.position);
   for (const Vec2d& p : outline) {
     const double d = std::hypot(p[0] - anchor[0], p[1] - anchor[1]);
     if (d < best) {
@@ -143,7 +147,7 @@ std::size_t SceneEditor::add_mooring(std::size_t body, Vec2d anchor) {
     xmin = std::min(xmin, p[0]);
     xmax = std::max(xmax, p[0]);
   }
-  m.attachment = to_body(b, at);
+  m.attachment = xyz(to_body(b, at));
   // The waterline stiffness rho g B of a body of width B (per metre)
   const double g = std::hypot(scene_.fluid.gravity[0], scene_.fluid.gravity[1]);
   const double width = outline.empty() ? 6.0 * scene_.fluid.spacing : xmax - xmin;
@@ -167,7 +171,7 @@ std::size_t SceneEditor::add_gauge(double x) {
 std::size_t SceneEditor::add_probe(Vec2d position) {
   ProbeSpec p;
   p.name = unique_name("probe");
-  p.position = position;
+  p.position = xyz(position);
   scene_.probes.push_back(std::move(p));
   selection_ = Selection{ObjectKind::probe, scene_.probes.size() - 1};
   changed();
@@ -186,7 +190,7 @@ std::size_t SceneEditor::add_damping_zone(double x) {
 }
 
 std::size_t SceneEditor::add_water_block(Vec2d centre) {
-  const Vec2d tank = scene_.tank.size;
+  const Vec2d tank = xy(scene_.tank.size);
   const Vec2d half{0.1 * tank[0], 0.2 * tank[1]};
   WaterBlock b;
   for (int d = 0; d < 2; ++d) {
@@ -212,7 +216,7 @@ void SceneEditor::set_water_depth(double depth) {
   changed();
 }
 
-Vec2d SceneEditor::tank_handle() const { return scene_.tank.size; }
+Vec2d SceneEditor::tank_handle() const { return xy(scene_.tank.size); }
 Vec2d SceneEditor::water_handle() const { return {scene_.tank.size[0], scene_.tank.water_depth}; }
 
 double SceneEditor::sampled_water_depth() const {
@@ -223,11 +227,11 @@ double SceneEditor::sampled_water_depth() const {
 std::optional<Selection> SceneEditor::pick(Vec2d world, double tolerance) const {
   // Small marks first: mooring anchors and probes lie on top of the rest
   for (std::size_t i = scene_.moorings.size(); i-- > 0;) {
-    const Vec2d& a = scene_.moorings[i].anchor;
+    const Vec3d& a = scene_.moorings[i].anchor;
     if (std::hypot(world[0] - a[0], world[1] - a[1]) <= tolerance) return Selection{ObjectKind::mooring, i};
   }
   for (std::size_t i = scene_.probes.size(); i-- > 0;) {
-    const Vec2d& p = scene_.probes[i].position;
+    const Vec3d& p = scene_.probes[i].position;
     if (std::hypot(world[0] - p[0], world[1] - p[1]) <= tolerance) return Selection{ObjectKind::probe, i};
   }
   const auto near = [&](Vec2d p) { return std::hypot(world[0] - p[0], world[1] - p[1]) <= tolerance; };
@@ -302,19 +306,19 @@ bool SceneEditor::move_selected(Vec2d delta) {
   switch (selection_->kind) {
     case ObjectKind::body: {
       BodySpec& b = scene_.bodies.at(selection_->index);
-      b.position = {b.position[0] + delta[0], b.position[1] + delta[1]};
+      b.position = {b.position[0] + delta[0], b.position[1] + delta[1], b.position[2]};
       break;
     }
     case ObjectKind::paddle: scene_.paddles.at(selection_->index).x += delta[0]; break;
     case ObjectKind::mooring: {
-      Vec2d& a = scene_.moorings.at(selection_->index).anchor;
-      a = {a[0] + delta[0], a[1] + delta[1]};
+      Vec3d& a = scene_.moorings.at(selection_->index).anchor;
+      a = {a[0] + delta[0], a[1] + delta[1], a[2]};
       break;
     }
     case ObjectKind::gauge: scene_.gauges.at(selection_->index).x += delta[0]; break;
     case ObjectKind::probe: {
-      Vec2d& p = scene_.probes.at(selection_->index).position;
-      p = {p[0] + delta[0], p[1] + delta[1]};
+      Vec3d& p = scene_.probes.at(selection_->index).position;
+      p = {p[0] + delta[0], p[1] + delta[1], p[2]};
       break;
     }
     case ObjectKind::damping_zone: {
@@ -352,7 +356,7 @@ bool SceneEditor::rotate_selected(double degrees) {
 bool SceneEditor::rotate_selected_by_drag(Vec2d from, Vec2d to) {
   const BodySpec* b = selected_body();
   if (!b) return false;
-  const Vec2d c = b->position;
+  const Vec2d c = xy(b->position);
   const double a0 = std::atan2(from[1] - c[1], from[0] - c[0]);
   const double a1 = std::atan2(to[1] - c[1], to[0] - c[0]);
   if (!std::isfinite(a0) || !std::isfinite(a1)) return false;

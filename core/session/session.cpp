@@ -360,7 +360,7 @@ struct Session::Impl {
     const Model& m = sim->model;
     if (m.probes.empty()) return {};
     std::vector<std::array<double, 2>> points;
-    for (const ProbeSpec& p : m.probes) points.push_back(p.position);
+    for (const ProbeSpec& p : m.probes) points.push_back(xy(p.position));
     return interpolate_pressure(snap, points, {m.kernel, m.smoothing_length, m.particle_mass});
   }
 

@@ -32,6 +32,7 @@ double expected_max_speed(const Scene& scene, const ParticleArrays& p, double ro
 }  // namespace
 
 Compiled compile(const Scene& scene) {
+  if (scene.dimension() == 3) throw CompileError("3D cases are not simulated yet (this build simulates 2D cases)");
   Compiled c;
   Model& m = c.model;
   State& s = c.state;
@@ -44,7 +45,7 @@ Compiled compile(const Scene& scene) {
   m.particle_mass = m.rest_density * lattice.area();  // walls too: one mass for all particles
   m.smoothing_length = scene.fluid.smoothing * m.spacing;
   m.support_radius = 2.0 * m.smoothing_length;
-  m.gravity = scene.fluid.gravity;
+  m.gravity = xy(scene.fluid.gravity);
   m.kernel = scene.fluid.kernel;
   m.viscosity = scene.fluid.viscosity.model;
   m.artificial_alpha = scene.fluid.viscosity.alpha;

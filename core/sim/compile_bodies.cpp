@@ -56,7 +56,7 @@ BodyModel make_body(const BodySpec& spec, double spacing, int layers) {
   m.motion = spec.motion;
   m.mass = spec.mass ? *spec.mass : *spec.density * am.area;
   if (!(m.mass > 0)) throw body_error(spec, "its mass must be positive");
-  m.centre_of_mass = spec.centre_of_mass ? *spec.centre_of_mass : am.centroid;
+  m.centre_of_mass = spec.centre_of_mass ? xy(*spec.centre_of_mass) : am.centroid;
   const double dcx = m.centre_of_mass[0] - am.centroid[0], dcy = m.centre_of_mass[1] - am.centroid[1];
   // Uniform density over the shape, moved to the centre of mass (parallel axes).
   m.inertia = spec.moment_of_inertia ? *spec.moment_of_inertia
@@ -78,7 +78,7 @@ std::optional<PrescribedMotion> motion_law(const BodySpec& spec, const BodyState
   law.type = p.type;
   law.rest_position = start.position;
   law.rest_angle = start.angle;
-  law.amplitude = p.amplitude;
+  law.amplitude = xy(p.amplitude);
   law.angle_amplitude = p.angle_amplitude_deg * deg;
   law.omega = 2 * std::numbers::pi / p.period;
   law.phase = p.phase_deg * deg;
@@ -205,7 +205,7 @@ void compile_bodies(const Scene& scene, int layers, Model& m, State& s) {
     const Vec2d com = rotate(bm.centre_of_mass, b.angle);
     b.position = {spec.position[0] + com[0], spec.position[1] + com[1]};
     if (spec.motion != MotionType::fixed) {
-      b.velocity = spec.velocity;
+      b.velocity = xy(spec.velocity);
       b.angular_velocity = spec.angular_velocity;
     }
     m.bodies.back().law = motion_law(spec, b);
@@ -276,7 +276,7 @@ void compile_bodies(const Scene& scene, int layers, Model& m, State& s) {
       if (scene.bodies[b].name == spec.body) line.body = b;
     }
     const BodyModel& bm = m.bodies[line.body];
-    line.anchor = spec.anchor;
+    line.anchor = xy(spec.anchor);
     line.attachment = {spec.attachment[0] - bm.centre_of_mass[0], spec.attachment[1] - bm.centre_of_mass[1]};
     const Vec2d arm = rotate(line.attachment, s.bodies[line.body].angle);
     line.initial_length = std::hypot(s.bodies[line.body].position[0] + arm[0] - spec.anchor[0],

@@ -39,7 +39,7 @@ bool in_water(const Scene& scene, double x, double y, Vec2d* velocity) {
   for (const WaterBlock& b : scene.water) {
     if (x >= b.min[0] && x < b.max[0] && y >= b.min[1] && y < b.max[1]) {
       inside = true;
-      *velocity = b.velocity;
+      *velocity = xy(b.velocity);
     }
   }
   return inside;

@@ -49,9 +49,10 @@ double field_value(const Snapshot& s, std::size_t i, render::Field f) {
   return 0.0;
 }
 
-// One inspector row for a bound parameter; true when an edit is complete.
-// `bad` is set when the value is out of the parameter's range.
-bool param_widget(const BoundParam& p, bool& bad) {
+// One inspector row for a bound parameter of a scene of `dimension` (2 or 3);
+// true when an edit is complete. `bad` is set when the value is out of the
+// parameter's range.
+bool param_widget(const BoundParam& p, int dimension, bool& bad) {
   const ParamMeta& m = *p.meta;
   const std::string label(key_leaf(m.key));
   ImGui::PushID(m.key.data(), m.key.data() + m.key.size());
@@ -98,6 +99,7 @@ bool param_widget(const BoundParam& p, bool& bad) {
           const std::string cur = v >= 0 && static_cast<std::size_t>(v) < ch.size() ? std::string(ch[v]) : "?";
           if (ImGui::BeginCombo(label.c_str(), cur.c_str())) {
             for (std::size_t k = 0; k < ch.size(); ++k) {
+              if (!choice_in_dimension(m, k, dimension)) continue;  // e.g. a sphere in 2D
               const std::string name(ch[k]);
               if (ImGui::Selectable(name.c_str(), static_cast<int>(k) == v)) {
                 ref.assign(static_cast<int>(k));
@@ -125,9 +127,30 @@ bool param_widget(const BoundParam& p, bool& bad) {
           } else {
             ImGui::TextDisabled("%s (not set)", label.c_str());
           }
+        } else if constexpr (std::is_same_v<R, Vec3d*>) {
+          // A spatial vector: as many components as the scene has dimensions
+          ImGui::InputScalarN(label.c_str(), ImGuiDataType_Double, ref->data(), dimension, nullptr, nullptr, "%.4g");
+          done = ImGui::IsItemDeactivatedAfterEdit();
+          for (std::size_t d = 0; d < static_cast<std::size_t>(dimension); ++d) bad = bad || !m.range.contains((*ref)[d]);
+        } else if constexpr (std::is_same_v<R, std::optional<Vec3d>*>) {
+          bool set = ref->has_value();
+          if (ImGui::Checkbox("##set", &set)) {
+            if (set) *ref = Vec3d{0.0, 0.0, 0.0};
+            else ref->reset();
+            done = true;
+          }
+          ImGui::SameLine();
+          ImGui::SetNextItemWidth(140.0f);
+          if (ref->has_value()) {
+            ImGui::InputScalarN(label.c_str(), ImGuiDataType_Double, (*ref)->data(), dimension, nullptr, nullptr, "%.4g");
+            done = done || ImGui::IsItemDeactivatedAfterEdit();
+          } else {
+            ImGui::TextDisabled("%s (not set)", label.c_str());
+          }
         } else if constexpr (std::is_same_v<R, std::span<bool>>) {
           ImGui::TextUnformatted(label.c_str());
           for (std::size_t k = 0; k < ref.size() && k < m.choices.size(); ++k) {
+            if (!choice_in_dimension(m, k, dimension)) continue;  // e.g. periodic "z" in 2D
             ImGui::SameLine();
             const std::string name(m.choices[k]);
             done = ImGui::Checkbox(name.c_str(), &ref[k]) || done;
@@ -149,18 +172,23 @@ bool param_widget(const BoundParam& p, bool& bad) {
   return done;
 }
 
-// The rows of one table (keys under `path`, e.g. "tank", "body.float"), the
-// loader's message `error` under the row it names; returns the key of a
-// completed edit ("" if none)
+// The rows of one table (keys under `path`, e.g. "tank", "body.float") that
+// belong to a scene of `dimension`, the loader's message `error` under the
+// row it names; returns the key of a completed edit ("" if none)
 template <class T>
-std::string param_table(T& object, std::span<const Param<T>> params, bool& bad_any, const std::string& path,
-                        const std::string& error) {
+std::string param_table(T& object, std::span<const Param<T>> params, int dimension, bool& bad_any,
+                        const std::string& path, const std::string& error) {
   std::string edited;
-  const std::vector<BoundParam> bound = bind(object, params);
+  const std::vector<BoundParam> bound = bind(object, params, dimension);
   for (const BoundParam& p : bound) {
     if (!param_applies(bound, p)) continue;
+    if (path == "case" && p.meta->key == "dimension") {
+      // The case file says it; every vector would change length with it
+      ImGui::TextDisabled("dimension: %dD", dimension);
+      continue;
+    }
     bool bad = false;
-    if (param_widget(p, bad)) edited = std::string(p.meta->key);
+    if (param_widget(p, dimension, bad)) edited = std::string(p.meta->key);
     bad_any = bad_any || bad;
     if (const std::string about = message_about(error, path + "." + std::string(p.meta->key)); !about.empty()) {
       ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.35f, 0.3f, 1.0f));
@@ -971,7 +999,7 @@ void StudioApp::inspector() {
     ImGui::Separator();
     ImGui::Text("Inspector: %s %s", kind, name.c_str());
     ImGui::PushID(path.c_str());
-    const std::string k = param_table(obj, params, bad, path, inspector_error_);
+    const std::string k = param_table(obj, params, c.dimension(), bad, path, inspector_error_);
     if (!k.empty()) edited = path + "." + k;
     ImGui::PopID();
   };
@@ -1015,7 +1043,7 @@ void StudioApp::inspector() {
   const auto section = [&](const char* title, const char* table, auto& obj, auto params) {
     if (!ImGui::CollapsingHeader(title)) return;
     ImGui::PushID(table);
-    const std::string k = param_table(obj, params, bad, table, inspector_error_);
+    const std::string k = param_table(obj, params, c.dimension(), bad, table, inspector_error_);
     if (!k.empty()) edited = std::string(table) + "." + k;
     ImGui::PopID();
   };
@@ -1387,7 +1415,7 @@ void StudioApp::draw_overlays(const std::function<Vec2(Vec2)>& to_screen, const 
   // right wall (water depth)
   {
     const bool tank_sel = is_sel(session::ObjectKind::tank, 0), water_sel = is_sel(session::ObjectKind::still_water, 0);
-    const Vec2d size = s.tank.size;
+    const Vec2d size = xy(s.tank.size);
     if (tank_sel || water_sel) {
       const ImVec2 wall[4] = {iv(to_screen({0.0, size[1]})), iv(to_screen({0.0, 0.0})), iv(to_screen({size[0], 0.0})),
                               iv(to_screen({size[0], size[1]}))};
@@ -1405,9 +1433,10 @@ void StudioApp::draw_overlays(const std::function<Vec2(Vec2)>& to_screen, const 
     const ImU32 colour = selected ? kSelected : kOutline;
     const auto outline = session::body_outline(s.bodies[i]);
     const auto move = motion(i);
-    if (in_sync && move(s.bodies[i].position) != s.bodies[i].position) polyline(outline, same, kFaint, 1.0f);
+    const Vec2d centre = xy(s.bodies[i].position);
+    if (in_sync && move(centre) != centre) polyline(outline, same, kFaint, 1.0f);
     polyline(outline, move, colour, selected ? 2.5f : 1.0f);
-    const ImVec2 c = iv(to_screen(move(s.bodies[i].position)));
+    const ImVec2 c = iv(to_screen(move(centre)));
     dl->AddText(ImVec2(c.x + 4, c.y + 4), colour, s.bodies[i].name.c_str());
   }
   const double dx = s.fluid.spacing, top = s.tank.size[1];
@@ -1429,7 +1458,7 @@ void StudioApp::draw_overlays(const std::function<Vec2(Vec2)>& to_screen, const 
     const bool selected = is_sel(session::ObjectKind::mooring, i);
     const ImU32 colour = selected ? kSelected : kMooring;
     const auto b = std::find_if(s.bodies.begin(), s.bodies.end(), [&](const BodySpec& x) { return x.name == m.body; });
-    const ImVec2 a = iv(to_screen(m.anchor));
+    const ImVec2 a = iv(to_screen(xy(m.anchor)));
     if (b != s.bodies.end()) {
       const double rad = b->angle_deg * std::numbers::pi / 180.0;
       const Vec2 at{b->position[0] + std::cos(rad) * m.attachment[0] - std::sin(rad) * m.attachment[1],
@@ -1450,13 +1479,13 @@ void StudioApp::draw_overlays(const std::function<Vec2(Vec2)>& to_screen, const 
   for (std::size_t i = 0; i < s.probes.size(); ++i) {
     const bool selected = is_sel(session::ObjectKind::probe, i);
     const ImU32 colour = selected ? kSelected : kGauge;
-    const ImVec2 c = iv(to_screen(s.probes[i].position));
+    const ImVec2 c = iv(to_screen(xy(s.probes[i].position)));
     dl->AddCircle(c, 5.0f, colour, 0, selected ? 2.5f : 1.5f);
     dl->AddText(ImVec2(c.x + 6, c.y - 6), colour, s.probes[i].name.c_str());
   }
   // The selected body's rotation handle: drag it to turn the body
   if (const auto h = editor_.rotation_handle(); h && sel) {
-    const ImVec2 c = iv(to_screen(s.bodies[sel->index].position));
+    const ImVec2 c = iv(to_screen(xy(s.bodies[sel->index].position)));
     const ImVec2 e = iv(to_screen(*h));
     dl->AddLine(c, e, kSelected, 1.0f);
     dl->AddCircleFilled(e, 5.0f, rotating_ ? IM_COL32(255, 255, 255, 255) : kSelected);

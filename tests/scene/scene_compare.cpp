@@ -28,6 +28,7 @@ std::vector<std::string> scene_differences(const Scene& a, const Scene& b) {
   d.field("case.name", a.case_settings.name, b.case_settings.name);
   d.field("case.end_time", a.case_settings.end_time, b.case_settings.end_time);
   d.field("case.output_interval", a.case_settings.output_interval, b.case_settings.output_interval);
+  d.field("case.dimension", a.case_settings.dimension, b.case_settings.dimension);
 
   const FluidSettings& fa = a.fluid;
   const FluidSettings& fb = b.fluid;
@@ -73,6 +74,13 @@ std::vector<std::string> scene_differences(const Scene& a, const Scene& b) {
     d.field(n + ".shape.height", x.shape.height, y.shape.height);
     d.field(n + ".shape.size", x.shape.size, y.shape.size);
     d.field(n + ".shape.points", x.shape.points, y.shape.points);
+    d.field(n + ".shape.length", x.shape.length, y.shape.length);
+    d.field(n + ".shape.axis", x.shape.axis, y.shape.axis);
+    d.field(n + ".shape.file", x.shape.file, y.shape.file);
+    d.field(n + ".orientation", x.orientation, y.orientation);
+    d.field(n + ".angular_velocity_3d", x.angular_velocity_3d, y.angular_velocity_3d);
+    d.field(n + ".dofs_3d", x.dofs_3d, y.dofs_3d);
+    d.field(n + ".prescribed.amplitude", x.prescribed.amplitude, y.prescribed.amplitude);
     d.field(n + ".position", x.position, y.position);
     d.field(n + ".angle_deg", x.angle_deg, y.angle_deg);
     d.field(n + ".density", x.density, y.density);
@@ -121,6 +129,7 @@ std::vector<std::string> scene_differences(const Scene& a, const Scene& b) {
   d.list("gauges", a.gauges, b.gauges, [&](const std::string& n, const GaugeSpec& x, const GaugeSpec& y) {
     d.field(n + ".name", x.name, y.name);
     d.field(n + ".x", x.x, y.x);
+    d.field(n + ".y", x.y, y.y);
   });
   d.list("probes", a.probes, b.probes, [&](const std::string& n, const ProbeSpec& x, const ProbeSpec& y) {
     d.field(n + ".name", x.name, y.name);

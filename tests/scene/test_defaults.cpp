@@ -83,13 +83,18 @@ void check_default(const std::string& key, const BoundParam& b) {
           EXPECT_TRUE(m.range.contains(*field)) << *field;
         } else if constexpr (std::is_same_v<F, Vec2d*>) {
           EXPECT_TRUE(m.range.contains((*field)[0]) && m.range.contains((*field)[1]));
+        } else if constexpr (std::is_same_v<F, Vec3d*>) {
+          // A default-constructed struct holds the 2D defaults: z = 0, never written
+          EXPECT_TRUE(m.range.contains((*field)[0]) && m.range.contains((*field)[1]));
+          EXPECT_EQ((*field)[2], 0.0) << "z of " << key;
         } else if constexpr (std::is_same_v<F, EnumRef>) {
           EXPECT_GE(field.value(), 0);
           EXPECT_LT(field.value(), static_cast<int>(m.choices.size()));
         } else if constexpr (std::is_same_v<F, std::span<bool>>) {
           EXPECT_EQ(field.size(), m.choices.size());
         } else if constexpr (std::is_same_v<F, std::optional<double>*> ||
-                             std::is_same_v<F, std::optional<Vec2d>*>) {
+                             std::is_same_v<F, std::optional<Vec2d>*> ||
+                             std::is_same_v<F, std::optional<Vec3d>*>) {
           EXPECT_TRUE(m.optional);
           EXPECT_FALSE(field->has_value());
         }
@@ -107,10 +112,16 @@ TEST(SceneParameters, DescriptorsAgreeWithStructDefaults) {
     using P = std::remove_cv_t<typename decltype(params)::element_type>;
     typename P::object_type object{};
     const std::vector<BoundParam> bound = bind(object, params);
-    std::set<std::string_view> keys;
+    // Keys are unique within each dimension (body.dofs has a 2D and a 3D descriptor)
+    for (const int dimension : {2, 3}) {
+      std::set<std::string_view> keys;
+      for (const BoundParam& b : bind(object, params, dimension)) {
+        EXPECT_TRUE(keys.insert(b.meta->key).second) << "duplicate " << info.name << "." << b.meta->key;
+      }
+    }
     for (const BoundParam& b : bound) {
       const std::string key = std::string(info.name) + "." + std::string(b.meta->key);
-      EXPECT_TRUE(keys.insert(b.meta->key).second) << "duplicate " << key;
+      EXPECT_NE(b.meta->dimensions & in_both, 0u) << key << " belongs to no dimension";
       check_default(key, b);
       if (b.meta->selector) {
         EXPECT_EQ(b.meta->kind, ParamKind::enumeration) << key;

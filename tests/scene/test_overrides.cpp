@@ -22,8 +22,8 @@ TEST(SceneOverrides, Number) {
 
 TEST(SceneOverrides, Array) {
   const Scene s = with_sets({"fluid.gravity=[0.0, -10.0]", "tank.periodic=[]"});
-  EXPECT_EQ(s.fluid.gravity, (Vec2d{0.0, -10.0}));
-  EXPECT_EQ(s.tank.periodic, (std::array<bool, 2>{false, false}));
+  EXPECT_EQ(s.fluid.gravity, (Vec3d{0.0, -10.0, 0.0}));
+  EXPECT_EQ(s.tank.periodic, (std::array<bool, 3>{false, false, false}));
 }
 
 TEST(SceneOverrides, StringsQuotedOrBare) {
@@ -39,12 +39,12 @@ TEST(SceneOverrides, BodyByName) {
   const Scene s = with_sets({"body.wedge.mass=241", "body.cyl.shape.diameter=0.4"});
   EXPECT_EQ(s.bodies[0].mass, 241.0);
   EXPECT_EQ(s.bodies[2].shape.diameter, 0.4);
-  EXPECT_EQ(s.bodies[1].shape.size, (Vec2d{0.3, 0.2}));  // others untouched
+  EXPECT_EQ(s.bodies[1].shape.size, (Vec3d{0.3, 0.2, 0.0}));  // others untouched
 }
 
 TEST(SceneOverrides, ByIndex) {
   const Scene s = with_sets({"water.0.max=[0.6, 1.4]", "body[1].angle_deg=10", "gauge.0.x=1.25"});
-  EXPECT_EQ(s.water[0].max, (Vec2d{0.6, 1.4}));
+  EXPECT_EQ(s.water[0].max, (Vec3d{0.6, 1.4, 0.0}));
   EXPECT_EQ(s.bodies[1].angle_deg, 10.0);
   EXPECT_EQ(s.gauges[0].x, 1.25);
 }
@@ -62,7 +62,7 @@ TEST(SceneOverrides, InlineTableKeyOrWholeTable) {
 TEST(SceneOverrides, ReplaceAWholeShape) {
   const Scene s = with_sets({"body.cyl.shape={ type = \"box\", size = [0.2, 0.1] }"});
   EXPECT_EQ(s.bodies[2].shape.type, ShapeType::box);
-  EXPECT_EQ(s.bodies[2].shape.size, (Vec2d{0.2, 0.1}));
+  EXPECT_EQ(s.bodies[2].shape.size, (Vec3d{0.2, 0.1, 0.0}));
   EXPECT_EQ(s.bodies[2].shape.diameter, ShapeSpec{}.diameter);
 }
 

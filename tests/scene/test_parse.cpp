@@ -21,7 +21,7 @@ TEST(SceneParse, EveryKeyReachesItsField) {
 
   EXPECT_EQ(s.fluid.spacing, 0.01);
   EXPECT_EQ(s.fluid.density, 1025.0);
-  EXPECT_EQ(s.fluid.gravity, (Vec2d{0.5, -9.0}));
+  EXPECT_EQ(s.fluid.gravity, (Vec3d{0.5, -9.0, 0.0}));
   EXPECT_EQ(s.fluid.kernel, KernelType::cubic);
   EXPECT_EQ(s.fluid.smoothing, 1.5);
   EXPECT_EQ(s.fluid.sound_speed, 40.0);  // an integer where a number is expected
@@ -34,14 +34,14 @@ TEST(SceneParse, EveryKeyReachesItsField) {
   EXPECT_EQ(s.fluid.verlet_euler_interval, 25);
   EXPECT_EQ(s.fluid.cfl, 0.3);
 
-  EXPECT_EQ(s.tank.size, (Vec2d{4.0, 2.0}));
+  EXPECT_EQ(s.tank.size, (Vec3d{4.0, 2.0, 0.0}));
   EXPECT_EQ(s.tank.water_depth, 1.0);
-  EXPECT_EQ(s.tank.periodic, (std::array<bool, 2>{true, false}));
+  EXPECT_EQ(s.tank.periodic, (std::array<bool, 3>{true, false, false}));
 
   ASSERT_EQ(s.water.size(), 1u);
-  EXPECT_EQ(s.water[0].min, (Vec2d{0.0, 1.0}));
-  EXPECT_EQ(s.water[0].max, (Vec2d{0.5, 1.5}));
-  EXPECT_EQ(s.water[0].velocity, (Vec2d{0.1, -0.2}));
+  EXPECT_EQ(s.water[0].min, (Vec3d{0.0, 1.0, 0.0}));
+  EXPECT_EQ(s.water[0].max, (Vec3d{0.5, 1.5, 0.0}));
+  EXPECT_EQ(s.water[0].velocity, (Vec3d{0.1, -0.2, 0.0}));
 
   EXPECT_EQ(s.initial_flow.type, InitialFlowType::taylor_green);
   EXPECT_EQ(s.initial_flow.speed, 0.5);
@@ -53,20 +53,20 @@ TEST(SceneParse, EveryKeyReachesItsField) {
   EXPECT_EQ(w.shape.deadrise_deg, 25.0);
   EXPECT_EQ(w.shape.breadth, 0.4);
   EXPECT_EQ(w.shape.height, 0.25);
-  EXPECT_EQ(w.position, (Vec2d{2.0, 1.2}));
+  EXPECT_EQ(w.position, (Vec3d{2.0, 1.2, 0.0}));
   EXPECT_EQ(w.angle_deg, 5.0);
   EXPECT_EQ(w.mass, 120.0);
   EXPECT_FALSE(w.density.has_value());
   EXPECT_EQ(w.motion, MotionType::prescribed);
-  EXPECT_EQ(w.velocity, (Vec2d{0.0, -6.15}));
+  EXPECT_EQ(w.velocity, (Vec3d{0.0, -6.15, 0.0}));
   EXPECT_EQ(w.angular_velocity, 0.1);
   EXPECT_EQ(w.dofs, (std::array<bool, 3>{false, true, false}));
-  EXPECT_EQ(w.centre_of_mass, (Vec2d{0.0, 0.1}));
+  EXPECT_EQ(w.centre_of_mass, (Vec3d{0.0, 0.1, 0.0}));
   EXPECT_EQ(w.moment_of_inertia, 3.5);
   EXPECT_EQ(w.source_location, "every.toml:34:1");
 
   EXPECT_EQ(s.bodies[1].shape.type, ShapeType::box);
-  EXPECT_EQ(s.bodies[1].shape.size, (Vec2d{0.3, 0.2}));
+  EXPECT_EQ(s.bodies[1].shape.size, (Vec3d{0.3, 0.2, 0.0}));
   EXPECT_EQ(s.bodies[1].density, 500.0);
   EXPECT_EQ(s.bodies[2].shape.type, ShapeType::cylinder);
   EXPECT_EQ(s.bodies[2].shape.diameter, 0.3);
@@ -79,8 +79,8 @@ TEST(SceneParse, EveryKeyReachesItsField) {
   ASSERT_EQ(s.moorings.size(), 1u);
   const MooringSpec& m = s.moorings[0];
   EXPECT_EQ(m.body, "cyl");
-  EXPECT_EQ(m.anchor, (Vec2d{3.0, 0.0}));
-  EXPECT_EQ(m.attachment, (Vec2d{0.0, -0.15}));
+  EXPECT_EQ(m.anchor, (Vec3d{3.0, 0.0, 0.0}));
+  EXPECT_EQ(m.attachment, (Vec3d{0.0, -0.15, 0.0}));
   EXPECT_EQ(m.slack, 0.05);
   EXPECT_EQ(m.stiffness, 1.5e4);
   EXPECT_EQ(m.damping, 10.0);
@@ -109,7 +109,7 @@ TEST(SceneParse, EveryKeyReachesItsField) {
   EXPECT_EQ(s.gauges[0].x, 1.5);
   ASSERT_EQ(s.probes.size(), 1u);
   EXPECT_EQ(s.probes[0].name, "p1");
-  EXPECT_EQ(s.probes[0].position, (Vec2d{1.0, 0.5}));
+  EXPECT_EQ(s.probes[0].position, (Vec3d{1.0, 0.5, 0.0}));
   EXPECT_EQ(s.probes[0].source_location, "every.toml:96:1");
 
   ASSERT_TRUE(s.reference.has_value());
@@ -143,7 +143,7 @@ TEST(SceneParse, DesignExample) {
   ASSERT_TRUE(s.beach.has_value());
   EXPECT_EQ(s.beach->slope, 0.1);
   EXPECT_EQ(s.gauges[0].x, 2.5);
-  EXPECT_EQ(s.probes[0].position, (Vec2d{1.5, 0.5}));
+  EXPECT_EQ(s.probes[0].position, (Vec3d{1.5, 0.5, 0.0}));
 }
 
 // The example straight from ../shared/design.md, where that file is present.
@@ -176,7 +176,7 @@ water_depth = 0.5
                                    "t.toml");
   EXPECT_EQ(s.fluid.viscosity.model, ViscosityModel::laminar_sps);
   EXPECT_EQ(s.fluid.viscosity.nu, 1e-5);
-  EXPECT_EQ(s.tank.size, (Vec2d{2.0, 1.0}));  // integers in a vec2
+  EXPECT_EQ(s.tank.size, (Vec3d{2.0, 1.0, 0.0}));  // integers in a vec2
 }
 
 // [[water]] blocks alone are enough water; periodic takes both axes.
@@ -194,7 +194,7 @@ type = "taylor_green"
 )",
                                    "tg.toml");
   EXPECT_EQ(s.tank.water_depth, 0.0);
-  EXPECT_EQ(s.tank.periodic, (std::array<bool, 2>{true, true}));
+  EXPECT_EQ(s.tank.periodic, (std::array<bool, 3>{true, true, false}));
   EXPECT_EQ(s.initial_flow.speed, 1.0);
 }
 

@@ -68,7 +68,7 @@ Scene still_water(double dx, double width, double height, double depth) {
 Scene dam_break(double dx, Vec2d size, Vec2d column) {
   Scene s = still_water(dx, size[0], size[1], 0.0);
   s.case_settings.name = "dam-break";
-  s.water.push_back({{0.0, 0.0}, column, {0.0, 0.0}});
+  s.water.push_back({{0.0, 0.0}, xyz(column), {0.0, 0.0}});
   return s;
 }
 
@@ -78,7 +78,7 @@ BodySpec cylinder(const std::string& name, double diameter, double density, Vec2
   b.shape.type = ShapeType::cylinder;
   b.shape.diameter = diameter;
   b.density = density;
-  b.position = centre;
+  b.position = xyz(centre);
   return b;
 }
 

@@ -72,14 +72,14 @@ TEST(Probes, MovedAKernelSupportOffWallsWithAWarning) {
   const Compiled c = compile(s);
   const double support = c.model.support_radius;
   ASSERT_EQ(c.model.probes.size(), 5u);
-  EXPECT_EQ(c.model.probes[0].position, (Vec2d{1.0, 0.5}));
+  EXPECT_EQ(c.model.probes[0].position, (Vec3d{1.0, 0.5, 0.0}));
   EXPECT_NEAR(c.model.probes[1].position[0], support, 1e-12);
   EXPECT_NEAR(c.model.probes[2].position[1], support, 1e-12);
   // Off the beach along its normal, to a support's distance from its surface.
-  const Vec2d b = c.model.probes[3].position;
+  const Vec2d b = xy(c.model.probes[3].position);
   EXPECT_NEAR((b[1] - 0.25 * (b[0] - 2.0)) / std::sqrt(1 + 0.0625), support, 1e-12);
   EXPECT_LT(b[0], 3.0);
-  const Vec2d k = c.model.probes[4].position;
+  const Vec2d k = xy(c.model.probes[4].position);
   EXPECT_LE(k[0], 4.0 - support + 1e-12);
   EXPECT_GE((k[1] - 0.25 * (k[0] - 2.0)) / std::sqrt(1 + 0.0625), support - 1e-12);
   // One warning per moved probe, naming it; none for "mid".
