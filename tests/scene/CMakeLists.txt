@@ -9,4 +9,5 @@ flotsam_add_test(scene_tests
     test_round_trip.cpp
     test_nearest_key.cpp
     test_text_format.cpp
+    test_three_d.cpp
   LIBS flotsam_scene)
