@@ -69,6 +69,34 @@ BROKEN = {
     "empty": "",
 }
 
+# A 3D case (read and checked; not simulated yet), and two of its defects
+SMALL_3D = """[case]
+name = "tiny-3d"
+end_time = 0.02
+
+[fluid]
+spacing = 0.02
+
+[tank]
+size = [0.6, 0.3, 0.4]
+water_depth = 0.2
+
+[[body]]
+name = "ball"
+shape = { type = "sphere", diameter = 0.1 }
+position = [0.3, 0.15, 0.2]
+orientation = [0.0, 10.0, 0.0]
+density = 500.0
+dofs = ["x", "z", "pitch"]
+
+[[probe]]
+name = "p"
+position = [0.1, 0.15, 0.05]
+"""
+BROKEN["3d-mixed-vector"] = SMALL_3D.replace("[0.3, 0.15, 0.2]", "[0.3, 0.15]")
+BROKEN["3d-2d-key"] = SMALL_3D.replace("orientation = [0.0, 10.0, 0.0]", "angle_deg = 10.0")
+BROKEN["3d-dimension-disagrees"] = SMALL_3D.replace("[case]", "[case]\ndimension = 2")
+
 # Accepted cases with overrides after "#--set"
 WITH_SET = {
     "set-spacing": SMALL + "#--set\nfluid.spacing=0.01\ncase.end_time=0.5\n",
@@ -79,6 +107,7 @@ WITH_SET = {
     "set-bad-key": SMALL + "#--set\nfluid.spacng=0.01\n",
     "set-no-equals": SMALL + "#--set\nfluid.spacing\n",
     "set-no-body": SMALL + "#--set\nbody.nobody.mass=1\n",
+    "set-3d-vector": SMALL_3D + "#--set\nbody.ball.position=[0.25, 0.1, 0.2]\nfluid.gravity=[0, 0, -10]\n",
 }
 
 
@@ -102,6 +131,7 @@ def case_parser_seeds():
     for name, text in re.findall(r'std::string_view (\w+) = R"\((.*?)\)";', header, re.S):
         write("fuzz_case_parser", "test-" + name + ".toml", text)
     write("fuzz_case_parser", "small.toml", SMALL)
+    write("fuzz_case_parser", "small-3d.toml", SMALL_3D)
     for name, text in BROKEN.items():
         write("fuzz_case_parser", "broken-" + name + ".toml", text)
     for name, text in WITH_SET.items():
