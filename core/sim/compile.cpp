@@ -14,34 +14,59 @@ namespace flotsam {
 
 namespace {
 
+// |v| of a scene vector in the scene's dimension.
+double magnitude(const Vec3d& v, int dimension) {
+  return dimension == 3 ? std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) : std::hypot(v[0], v[1]);
+}
+
 // Largest speed the run should see, for the automatic speed of sound:
 // free fall over the deepest water column, water block and initial-flow speeds.
 double expected_max_speed(const Scene& scene, const ParticleArrays& p, double row) {
-  const double g = std::hypot(scene.fluid.gravity[0], scene.fluid.gravity[1]);
+  const int dim = scene.dimension();
+  const double g = magnitude(scene.fluid.gravity, dim);
+  const std::vector<Real>& height = *p.position(dim - 1);
   double top = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] == ParticleKind::fluid) top = std::max(top, static_cast<double>(p.y[i]));
+    if (p.kind[i] == ParticleKind::fluid) top = std::max(top, static_cast<double>(height[i]));
   }
   double v = std::sqrt(2.0 * g * (top + 0.5 * row));  // to the water surface
-  for (const WaterBlock& b : scene.water) v = std::max(v, std::hypot(b.velocity[0], b.velocity[1]));
+  for (const WaterBlock& b : scene.water) v = std::max(v, magnitude(b.velocity, dim));
   if (scene.initial_flow.type == InitialFlowType::taylor_green) v = std::max(v, scene.initial_flow.speed);
-  for (const BodySpec& b : scene.bodies) v = std::max(v, std::hypot(b.velocity[0], b.velocity[1]));
+  for (const BodySpec& b : scene.bodies) v = std::max(v, magnitude(b.velocity, dim));
   return v;
+}
+
+// What a 3D scene cannot have yet: a CompileError naming it.
+void check_3d_support(const Scene& scene) {
+  const auto unsupported = [](const std::string& what) {
+    throw CompileError(what + " are not simulated in 3D yet (3D cases have water, walls and periodic directions; "
+                              "bodies, paddles and measurements in 3D follow)");
+  };
+  if (!scene.bodies.empty()) unsupported("bodies ([[body]])");
+  if (!scene.moorings.empty()) unsupported("moorings ([[mooring]])");
+  if (!scene.paddles.empty()) unsupported("paddles ([[paddle]])");
+  if (scene.beach) unsupported("beaches ([beach])");
+  if (!scene.gauges.empty()) unsupported("wave gauges ([[gauge]])");
+  if (!scene.probes.empty()) unsupported("pressure probes ([[probe]])");
+  if (scene.initial_flow.type != InitialFlowType::none) unsupported("initial flows ([initial_flow])");
 }
 
 }  // namespace
 
 Compiled compile(const Scene& scene) {
+  const int dim = scene.dimension();
+  if (dim == 3) check_3d_support(scene);
   Compiled c;
   Model& m = c.model;
   State& s = c.state;
   m.case_name = scene.case_settings.name;
+  m.dimension = dim;
 
   // Fluid constants.
   m.spacing = scene.fluid.spacing;
   m.rest_density = scene.fluid.density;
   const WaterLattice lattice = water_lattice(scene);
-  m.particle_mass = m.rest_density * lattice.area();  // walls too: one mass for all particles
+  m.particle_mass = m.rest_density * lattice.volume();  // walls too: one mass for all particles
   m.smoothing_length = scene.fluid.smoothing * m.spacing;
   m.support_radius = 2.0 * m.smoothing_length;
   m.gravity = {scene.fluid.gravity[0], scene.fluid.gravity[1], 0.0};
@@ -85,7 +110,8 @@ Compiled compile(const Scene& scene) {
   // Domain: the tank and its walls, a support radius around them, and as much
   // headroom again above the tank top; periodic directions wrap over [0, L).
   const double wall = layers * m.spacing + m.support_radius;
-  for (int d = 0; d < 2; ++d) {
+  const int up = dim - 1;
+  for (int d = 0; d < dim; ++d) {
     m.periodic[d] = scene.tank.periodic[d];
     if (m.periodic[d]) {
       m.domain_min[d] = 0.0;
@@ -93,7 +119,7 @@ Compiled compile(const Scene& scene) {
       m.period[d] = scene.tank.size[d];
     } else {
       m.domain_min[d] = -wall;
-      m.domain_max[d] = scene.tank.size[d] + (d == 0 ? wall : scene.tank.size[d]);
+      m.domain_max[d] = scene.tank.size[d] + (d != up ? wall : scene.tank.size[d]);
     }
   }
 
@@ -109,11 +135,11 @@ Compiled compile(const Scene& scene) {
   // Walls (x = 0, x = size[0], y = 0) have their first particle layer dx/2 behind the face
   // (sampling.cpp); the open top and periodic directions have none.
   const double inf = std::numeric_limits<double>::infinity();
-  for (int d = 0; d < 2; ++d) {
+  for (int d = 0; d < dim; ++d) {
     m.fluid_min[d] = m.periodic[d] ? -inf : -0.5 * m.spacing;
-    m.fluid_max[d] = m.periodic[d] || d == 1 ? inf : scene.tank.size[d] + 0.5 * m.spacing;
+    m.fluid_max[d] = m.periodic[d] || d == up ? inf : scene.tank.size[d] + 0.5 * m.spacing;
   }
-  m.wall_top = scene.tank.size[1];
+  m.wall_top = scene.tank.size[up];
 
   m.fluid = FluidParameters{m.kernel, m.viscosity, m.diffusion,
                             static_cast<Real>(m.smoothing_length), static_cast<Real>(m.spacing),
@@ -132,9 +158,10 @@ Compiled compile(const Scene& scene) {
   set_hydrostatic_density(scene, lattice, eos, s.particles);
   if (scene.tank.water_depth > 0) {
     // The still-water surface as sampled and compressed: the top particle plus half a row.
+    const std::vector<Real>& height = *s.particles.position(up);
     double top = -1e300;
     for (std::size_t i = 0; i < s.particles.size(); ++i) {
-      if (s.particles.kind[i] == ParticleKind::fluid) top = std::max(top, static_cast<double>(s.particles.y[i]));
+      if (s.particles.kind[i] == ParticleKind::fluid) top = std::max(top, static_cast<double>(height[i]));
     }
     m.still_water_surface = top + 0.5 * lattice.row;
     impact_start_warnings(scene, m.still_water_surface, m.warnings);

@@ -1,6 +1,7 @@
 #include "sim/sampling.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -8,22 +9,31 @@ namespace flotsam {
 
 WaterLattice water_lattice(const Scene& scene) {
   const double dx = scene.fluid.spacing;
+  const int dim = scene.dimension(), up = dim - 1;
   WaterLattice l;
+  l.dimension = dim;
   l.hexagonal = scene.fluid.lattice == LatticeType::hexagonal;
   l.column = l.hexagonal ? dx * std::sqrt(2.0 / std::sqrt(3.0)) : dx;
   l.row = l.hexagonal ? dx * std::sqrt(std::sqrt(3.0) / 2.0) : dx;
+  l.depth = dx;
+  // 3D: a whole number of layers across the tank, half a layer from each side
+  // wall (or wrapping in a periodic y).
+  if (dim == 3) l.depth = scene.tank.size[1] / std::max(1.0, std::round(scene.tank.size[1] / dx));
+  const double cell = dim == 3 ? dx * dx * dx / l.depth : dx * dx;  // the x-vertical area per particle
   // A whole number of columns across the tank: between side walls every
   // hexagonal row then holds the same number of particles (below), and in a
   // periodic direction the lattice wraps.
   if (scene.tank.periodic[0] || l.hexagonal) {
     const double n = std::max(1.0, std::round(scene.tank.size[0] / l.column));
     l.column = scene.tank.size[0] / n;
-    if (!scene.tank.periodic[0]) l.row = dx * dx / l.column;  // area dx^2 per particle
+    if (!scene.tank.periodic[0]) l.row = cell / l.column;  // area dx^2 (volume dx^3) per particle
+  } else if (dim == 3) {
+    l.row = cell / l.column;  // volume dx^3 per particle with the fitted depth
   }
-  if (scene.tank.periodic[1]) {
-    double m = std::max(1.0, std::round(scene.tank.size[1] / l.row));
+  if (scene.tank.periodic[up]) {
+    double m = std::max(1.0, std::round(scene.tank.size[up] / l.row));
     if (l.hexagonal && std::fmod(m, 2.0) != 0.0) m += 1.0;  // rows alternate: an even count wraps
-    l.row = scene.tank.size[1] / m;
+    l.row = scene.tank.size[up] / m;
   }
   return l;
 }
@@ -34,10 +44,15 @@ int wall_layers(double spacing, double support_radius) {
 
 namespace {
 
-bool in_water(const Scene& scene, double x, double y, Vec2d* velocity) {
-  bool inside = y < scene.tank.water_depth;
+// Whether a point (x, y[, z]) is in the still water or a water block; a
+// block's velocity is written to `velocity`.
+bool in_water(const Scene& scene, const std::array<double, 3>& at, Vec3d* velocity) {
+  const int dim = scene.dimension();
+  bool inside = at[dim - 1] < scene.tank.water_depth;
   for (const WaterBlock& b : scene.water) {
-    if (x >= b.min[0] && x < b.max[0] && y >= b.min[1] && y < b.max[1]) {
+    bool in_block = true;
+    for (int d = 0; d < dim; ++d) in_block = in_block && at[d] >= b.min[d] && at[d] < b.max[d];
+    if (in_block) {
       inside = true;
       *velocity = b.velocity;
     }
@@ -49,20 +64,23 @@ bool in_water(const Scene& scene, double x, double y, Vec2d* velocity) {
 
 ParticleArrays sample_tank(const Scene& scene, const WaterLattice& lattice, int layers) {
   const double dx = scene.fluid.spacing;
-  const double lx = scene.tank.size[0], ly = scene.tank.size[1];
-  const bool px = scene.tank.periodic[0], py = scene.tank.periodic[1];
+  const int dim = scene.dimension(), up = dim - 1;
+  const bool three_d = dim == 3;
+  // Lengths and periodicity along x, across (3D: y) and up.
+  const double lx = scene.tank.size[0], la = three_d ? scene.tank.size[1] : 0.0, lv = scene.tank.size[up];
+  const bool px = scene.tank.periodic[0], pa = three_d && scene.tank.periodic[1], pv = scene.tank.periodic[up];
 
   ParticleArrays p;
-  auto add = [&](double x, double y, Vec2d v, ParticleKind kind) {
-    p.x.push_back(static_cast<Real>(x));
-    p.y.push_back(static_cast<Real>(y));
-    p.vx.push_back(static_cast<Real>(v[0]));
-    p.vy.push_back(static_cast<Real>(v[1]));
-    p.kind.push_back(kind);
+  p.dimension = dim;
+  // (x, across, up) -> the particle's (x, y[, z])
+  auto add = [&](double x, double a, double v, const Vec3d& vel, ParticleKind kind) {
+    if (three_d) p.push(x, a, v, vel[0], vel[1], vel[2], 0, kind, 0);
+    else p.push(x, v, 0, vel[0], vel[1], 0, 0, kind, 0);
   };
 
-  // Walls: square layers at (k + 1/2) dx behind x = 0, x = lx (up to the tank
-  // top) and y = 0, corners included; none in a periodic direction.
+  // Walls: square layers at (k + 1/2) dx behind x = 0, x = lx, (3D: y = 0,
+  // y = ly,) up to the tank top, and the floor, corners included; none in a
+  // periodic direction.
   auto coordinates = [&](double length, bool walled, bool far_wall) {
     std::vector<double> v;
     if (walled) for (int k = layers - 1; k >= 0; --k) v.push_back(-(k + 0.5) * dx);
@@ -70,27 +88,36 @@ ParticleArrays sample_tank(const Scene& scene, const WaterLattice& lattice, int 
     if (walled && far_wall) for (int k = 0; k < layers; ++k) v.push_back(length + (k + 0.5) * dx);
     return v;
   };
-  const std::vector<double> xs = coordinates(lx, !px, true), ys = coordinates(ly, !py, false);
-  for (double y : ys) {
-    for (double x : xs) {
-      if ((!px && (x < 0 || x > lx)) || (!py && y < 0)) add(x, y, {0.0, 0.0}, ParticleKind::wall);
+  const std::vector<double> xs = coordinates(lx, !px, true), vs = coordinates(lv, !pv, false);
+  const std::vector<double> as = three_d ? coordinates(la, !pa, true) : std::vector<double>{0.0};
+  const Vec3d still{0.0, 0.0, 0.0};
+  for (double v : vs) {
+    for (double a : as) {
+      const bool beside_across = three_d && !pa && (a < 0 || a > la);
+      for (double x : xs) {
+        if ((!px && (x < 0 || x > lx)) || beside_across || (!pv && v < 0)) add(x, a, v, still, ParticleKind::wall);
+      }
     }
   }
 
   // Water on its lattice inside the tank.
-  for (int j = 0; (j + 0.5) * lattice.row < ly; ++j) {
-    const double y = (j + 0.5) * lattice.row;
-    for (int i = 0; (i + lattice.offset(j)) * lattice.column < lx; ++i) {
-      const double x = (i + lattice.offset(j)) * lattice.column;
-      Vec2d v{0.0, 0.0};
-      if (in_water(scene, x, y, &v)) add(x, y, v, ParticleKind::fluid);
+  const int across_layers = three_d ? static_cast<int>(std::lround(la / lattice.depth)) : 1;
+  for (int j = 0; (j + 0.5) * lattice.row < lv; ++j) {
+    const double v = (j + 0.5) * lattice.row;
+    for (int k = 0; k < across_layers; ++k) {
+      const double a = three_d ? (k + 0.5) * lattice.depth : 0.0;
+      for (int i = 0; (i + lattice.offset(j)) * lattice.column < lx; ++i) {
+        const double x = (i + lattice.offset(j)) * lattice.column;
+        Vec3d vel{0.0, 0.0, 0.0};
+        const std::array<double, 3> at = three_d ? std::array<double, 3>{x, a, v} : std::array<double, 3>{x, v, 0.0};
+        if (in_water(scene, at, &vel)) add(x, a, v, vel, ParticleKind::fluid);
+      }
     }
   }
 
   const std::size_t n = p.x.size();
   p.density.assign(n, static_cast<Real>(scene.fluid.density));
   p.pressure.assign(n, 0);
-  p.id.resize(n);
   for (std::size_t i = 0; i < n; ++i) p.id[i] = static_cast<std::uint32_t>(i);
   return p;
 }
