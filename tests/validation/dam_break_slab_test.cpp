@@ -37,7 +37,7 @@ TEST(DamBreakSlab, FrontMatchesTheTwoDimensionalRun) {
   Compiled flat = validation::load_case("dam-break", {"fluid.spacing=" + std::to_string(dx)});
   ASSERT_EQ(flat.model.dimension, 2);
   // The slab holds the 2D column's particles in each of its layers.
-  const double layers = slab.model.initial_fluid / static_cast<double>(flat.model.initial_fluid);
+  const double layers = static_cast<double>(slab.model.initial_fluid) / static_cast<double>(flat.model.initial_fluid);
   EXPECT_NEAR(layers, 8.0, 1e-9);
 
   const std::vector<double> z3 = fronts(slab, t, L), z2 = fronts(flat, t, L);
