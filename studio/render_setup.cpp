@@ -1,11 +1,14 @@
 #include "render_setup.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace flotsam::cli {
 
 render::FrameStyle frame_style_for(const record::RunInfo& info, render::Field field,
                                    std::array<int, 2> size, const FrameLayers& layers) {
+  // The renderer draws 2D runs (x, y); the 3D renderer is to come
+  if (info.dimension != 2) throw std::invalid_argument("3D runs are not rendered yet");
   render::FrameStyle s;
   s.width = size[0];
   s.height = size[1];
@@ -13,8 +16,8 @@ render::FrameStyle frame_style_for(const record::RunInfo& info, render::Field fi
   s.ranges = render::default_ranges({info.rest_density, info.sound_speed, info.eos_stiffness,
                                      info.eos_gamma, std::hypot(info.gravity[0], info.gravity[1]),
                                      info.water_height});
-  s.world_min = info.view_min;
-  s.world_max = info.view_max;
+  s.world_min = {info.view_min[0], info.view_min[1]};
+  s.world_max = {info.view_max[0], info.view_max[1]};
   s.spacing = info.spacing;
   s.title = info.case_name;
   s.smoothing_length = info.smoothing_length;

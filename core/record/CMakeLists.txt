@@ -6,6 +6,7 @@ add_library(flotsam_record STATIC
   run_info.cpp
   hdf5_handle.cpp
   recorder.cpp
+  extendable.cpp
   checkpoint_io.cpp
   reader.cpp
   global_heap_check.cpp

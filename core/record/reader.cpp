@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <span>
 #include <string>
 #include <system_error>
 
@@ -70,6 +71,23 @@ std::array<double, 2> pair_attr(hid_t obj, const std::string& name) {
   return {v[0], v[1]};
 }
 
+// A vector attribute of a run of `dimension` 2 or 3: that many values (the
+// third component of a 2D run's is 0)
+std::array<double, 3> vector_attr(hid_t obj, const std::string& name, int dimension) {
+  const std::vector<double> v = h5::read_attr_doubles(obj, name);
+  if (v.size() != static_cast<std::size_t>(dimension))
+    throw RecordError("attribute '" + name + "' should hold " + std::to_string(dimension) + " values (a " +
+                      std::to_string(dimension) + "D run), it holds " + std::to_string(v.size()));
+  return {v[0], v[1], dimension == 3 ? v[2] : 0.0};
+}
+
+// "[4, 5, 2]": a dataset's extent for messages
+std::string shape_text(const std::vector<hsize_t>& dims) {
+  std::string s = "[";
+  for (std::size_t k = 0; k < dims.size(); ++k) s += (k > 0 ? ", " : "") + std::to_string(dims[k]);
+  return s + "]";
+}
+
 // The BodySample member of each of kBodyColumns
 constexpr std::array<double BodySample::*, kBodyColumns.size()> kBodyMembers = {
     &BodySample::x,  &BodySample::y,     &BodySample::angle, &BodySample::vx,
@@ -104,7 +122,7 @@ struct RunReader::Impl {
   std::vector<double> times;
   std::vector<std::int64_t> steps;
   std::vector<double> dts;
-  std::array<Handle, kFrameFields.size()> fields;
+  std::vector<Handle> fields;  // /frames/<frame_fields(info.dimension)>
 
   std::vector<double> series(const std::string& path) const {
     const Handle d = h5::dataset_open(file.get(), path);
@@ -161,6 +179,11 @@ RunReader::RunReader(const std::filesystem::path& path) : impl_(std::make_unique
     m.status = h5::has_attr(f, "status") ? h5::read_attr_string(f, "status") : "running";
 
     RunInfo& i = m.info;
+    // The dimension (absent: 2, the files of before 3D)
+    const long long dimension = h5::has_attr(f, "dimension") ? h5::read_attr_int(f, "dimension") : 2;
+    if (dimension != 2 && dimension != 3)
+      throw RecordError("the run's dimension is " + std::to_string(dimension) + " (2 or 3 expected)");
+    i.dimension = static_cast<int>(dimension);
     i.flotsam_version = h5::read_attr_string(f, "flotsam_version");
     i.case_name = h5::read_attr_string(f, "case_name");
     i.case_text = h5::read_string_dataset(f, "case");
@@ -172,11 +195,11 @@ RunReader::RunReader(const std::filesystem::path& path) : impl_(std::make_unique
     i.eos_stiffness = h5::read_attr_double(f, "eos_stiffness");
     i.eos_gamma = h5::read_attr_double(f, "eos_gamma");
     i.background_pressure = h5::read_attr_double(f, "background_pressure");
-    i.gravity = pair_attr(f, "gravity");
-    i.domain_min = pair_attr(f, "domain_min");
-    i.domain_max = pair_attr(f, "domain_max");
-    i.view_min = pair_attr(f, "view_min");
-    i.view_max = pair_attr(f, "view_max");
+    i.gravity = vector_attr(f, "gravity", i.dimension);
+    i.domain_min = vector_attr(f, "domain_min", i.dimension);
+    i.domain_max = vector_attr(f, "domain_max", i.dimension);
+    i.view_min = vector_attr(f, "view_min", i.dimension);
+    i.view_max = vector_attr(f, "view_max", i.dimension);
     i.water_height = h5::read_attr_double(f, "water_height");
     i.end_time = h5::read_attr_double(f, "end_time");
     i.output_interval = h5::read_attr_double(f, "output_interval");
@@ -186,6 +209,13 @@ RunReader::RunReader(const std::filesystem::path& path) : impl_(std::make_unique
       const Handle kind = h5::dataset_open(f, "particles/kind");
       const std::vector<hsize_t> dims = h5::extent(kind.get());
       if (dims.size() != 1) throw RecordError("/particles/kind is not one-dimensional");
+      // One byte per particle in the file: what bounds every per-frame buffer
+      // (n values, 3n for a vector) before it is allocated
+      hsize_t file_size = 0;
+      check(H5Fget_filesize(f, &file_size), "cannot read the file's size");
+      if (dims[0] > file_size)
+        throw RecordError("/particles/kind says it has " + std::to_string(dims[0]) +
+                          " particles, more than the file holds (damaged file)");
       i.kind = read_1d<std::uint8_t>(kind.get(), H5T_NATIVE_UINT8, dims[0], "/particles/kind");
     }
 
@@ -195,13 +225,18 @@ RunReader::RunReader(const std::filesystem::path& path) : impl_(std::make_unique
     const Handle dt = h5::dataset_open(f, "frames/dt");
     hsize_t frames = h5::extent(time.get()).at(0);
     frames = std::min({frames, h5::extent(step.get()).at(0), h5::extent(dt.get()).at(0)});
-    for (std::size_t k = 0; k < kFrameFields.size(); ++k) {
-      const std::string name = "frames/" + std::string(kFrameFields[k]);
-      m.fields[k] = h5::dataset_open(f, name);
-      h5::require_number_dataset(m.fields[k].get(), "/" + name);
-      const std::vector<hsize_t> dims = h5::extent(m.fields[k].get());
-      if (dims.size() != 2 || dims[1] != i.particles())
+    for (const FrameField& field : frame_fields(i.dimension)) {
+      const std::string name = "frames/" + std::string(field.name);
+      if (i.dimension == 3 && !h5::exists(f, name))
+        throw RecordError("a 3D run (dimension = 3) has no /" + name);
+      const Handle& d = m.fields.emplace_back(h5::dataset_open(f, name));
+      h5::require_number_dataset(d.get(), "/" + name);
+      const std::vector<hsize_t> dims = h5::extent(d.get());
+      if (field.components == 1 && (dims.size() != 2 || dims[1] != i.particles()))
         throw RecordError("/" + name + " is not [frames, " + std::to_string(i.particles()) + "]");
+      if (field.components == 3 && (dims.size() != 3 || dims[1] != i.particles() || dims[2] != 3))
+        throw RecordError("/" + name + " is " + shape_text(dims) + ", not [frames, " + std::to_string(i.particles()) +
+                          ", 3] (a 3D run's " + std::string(field.name) + " has 3 components per particle)");
       frames = std::min(frames, dims[0]);
     }
     m.frames = frames;
@@ -237,7 +272,8 @@ RunReader::RunReader(const std::filesystem::path& path) : impl_(std::make_unique
       const Handle g = h5::group_open(f, "gauges");
       for (const std::string& name : member_names(g.get())) {
         const Handle s = h5::group_open(g.get(), name);
-        i.gauges.push_back({name, h5::read_attr_double(s.get(), "x"), 0.0});
+        const double y = i.dimension == 3 ? h5::read_attr_double(s.get(), "y") : 0.0;
+        i.gauges.push_back({name, h5::read_attr_double(s.get(), "x"), y, 0.0});
       }
     }
     if (h5::exists(f, "moorings")) {
@@ -256,7 +292,8 @@ RunReader::RunReader(const std::filesystem::path& path) : impl_(std::make_unique
       const Handle g = h5::group_open(f, "probes");
       for (const std::string& name : member_names(g.get())) {
         const Handle s = h5::group_open(g.get(), name);
-        i.probes.push_back({name, h5::read_attr_double(s.get(), "x"), h5::read_attr_double(s.get(), "y")});
+        const double z = i.dimension == 3 ? h5::read_attr_double(s.get(), "z") : 0.0;
+        i.probes.push_back({name, h5::read_attr_double(s.get(), "x"), h5::read_attr_double(s.get(), "y"), z});
       }
     }
   } catch (const RecordError& e) {
@@ -280,22 +317,26 @@ Snapshot RunReader::frame(std::size_t k) const {
   if (k >= m.frames)
     throw RecordError(m.where + "no frame " + std::to_string(k) + " (the run has " +
                       std::to_string(m.frames) + ")");
+  // Row k of each field: n values, or n x 3 of a vector (n fits in the file: the reader checked)
   const hsize_t n = m.info.particles();
-  std::array<std::vector<float>, kFrameFields.size()> rows;
+  const std::span<const FrameField> fields = frame_fields(m.info.dimension);
+  std::vector<std::vector<float>> rows(fields.size());
   try {
     h5::QuietErrors quiet;
     for (std::size_t f = 0; f < rows.size(); ++f) {
-      rows[f].resize(n);
+      const auto c = static_cast<hsize_t>(fields[f].components);
+      rows[f].resize(n * c);
       if (n == 0) continue;
       const hid_t d = m.fields[f].get();
       const Handle file_space = check(H5Dget_space(d), H5Sclose, "cannot select");
-      const std::array<hsize_t, 2> start{k, 0}, count{1, n};
+      const std::array<hsize_t, 3> start{k, 0, 0}, count{1, n, c};
       check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr,
                                 count.data(), nullptr),
             "cannot select");
-      const Handle mem_space = check(H5Screate_simple(1, &n, nullptr), H5Sclose, "cannot select");
+      const hsize_t values = n * c;
+      const Handle mem_space = check(H5Screate_simple(1, &values, nullptr), H5Sclose, "cannot select");
       check(H5Dread(d, H5T_NATIVE_FLOAT, mem_space.get(), file_space.get(), kDefault, rows[f].data()),
-            "the data of /frames/" + std::string(kFrameFields[f]) + " cannot be read (damaged file)");
+            "the data of /frames/" + std::string(fields[f].name) + " cannot be read (damaged file)");
     }
   } catch (const RecordError& e) {
     throw RecordError(m.where + "frame " + std::to_string(k) + ": " + e.what());
@@ -305,17 +346,32 @@ Snapshot RunReader::frame(std::size_t k) const {
   s.time = m.times[k];
   s.step = m.steps[k];
   s.dt = m.dts[k];
+  s.dimension = m.info.dimension;
   for (hsize_t i = 0; i < n; ++i) {
-    // Removed particles are NaN in every field
+    // Removed particles are NaN in every field (every component)
     bool present = false;
-    for (const auto& r : rows) present = present || !std::isnan(r[i]);
+    for (std::size_t f = 0; f < rows.size(); ++f) {
+      const auto c = static_cast<hsize_t>(fields[f].components);
+      for (hsize_t j = 0; j < c; ++j) present = present || !std::isnan(rows[f][i * c + j]);
+    }
     if (!present) continue;
-    s.x.push_back(rows[0][i]);
-    s.y.push_back(rows[1][i]);
-    s.vx.push_back(rows[2][i]);
-    s.vy.push_back(rows[3][i]);
-    s.pressure.push_back(rows[4][i]);
-    s.density.push_back(rows[5][i]);
+    if (s.dimension == 3) {
+      s.x.push_back(rows[0][3 * i]);
+      s.y.push_back(rows[0][3 * i + 1]);
+      s.z.push_back(rows[0][3 * i + 2]);
+      s.vx.push_back(rows[1][3 * i]);
+      s.vy.push_back(rows[1][3 * i + 1]);
+      s.vz.push_back(rows[1][3 * i + 2]);
+      s.pressure.push_back(rows[2][i]);
+      s.density.push_back(rows[3][i]);
+    } else {
+      s.x.push_back(rows[0][i]);
+      s.y.push_back(rows[1][i]);
+      s.vx.push_back(rows[2][i]);
+      s.vy.push_back(rows[3][i]);
+      s.pressure.push_back(rows[4][i]);
+      s.density.push_back(rows[5][i]);
+    }
     s.kind.push_back(m.info.kind[i]);
     s.id.push_back(static_cast<std::uint32_t>(i));
   }

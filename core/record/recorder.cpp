@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <array>
 #include <limits>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "record/checkpoint_io.hpp"
+#include "record/extendable.hpp"
 #include "record/hdf5_handle.hpp"
 #include "record/record_format.hpp"
 #include "record/xdmf.hpp"
@@ -18,51 +20,6 @@ using h5::check;
 using h5::kDefault;
 
 namespace {
-
-constexpr hsize_t kSeriesChunk = 256;          // rows per chunk of the 1D time series
-constexpr hsize_t kMaxRowChunk = hsize_t{1} << 20;  // particles per chunk of a frame row
-
-// An extendable dataset of `rank` 1 ([frames]) or 2 ([frames, n]), chunked
-// and (2D) shuffled + deflated
-Handle create_extendable(hid_t parent, const std::string& name, hid_t type, hsize_t n,
-                         bool compress) {
-  const int rank = n > 0 ? 2 : 1;
-  const std::array<hsize_t, 2> dims{0, n};
-  const std::array<hsize_t, 2> maxdims{H5S_UNLIMITED, n};
-  const std::array<hsize_t, 2> chunk{n > 0 ? 1 : kSeriesChunk, std::min(n, kMaxRowChunk)};
-  const Handle space = check(H5Screate_simple(rank, dims.data(), maxdims.data()), H5Sclose,
-                             "cannot make a dataspace for " + name);
-  const Handle dcpl = check(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "cannot make properties");
-  check(H5Pset_chunk(dcpl.get(), rank, chunk.data()), "cannot chunk " + name);
-  if (compress) {
-    check(H5Pset_shuffle(dcpl.get()), "cannot set the shuffle filter on " + name);
-    check(H5Pset_deflate(dcpl.get(), 4), "cannot set the deflate filter on " + name);
-  }
-  if (type == H5T_NATIVE_FLOAT) {
-    const float nan = std::numeric_limits<float>::quiet_NaN();
-    check(H5Pset_fill_value(dcpl.get(), H5T_NATIVE_FLOAT, &nan), "cannot set a fill value");
-  }
-  return check(H5Dcreate2(parent, name.c_str(), type, space.get(), kDefault, dcpl.get(), kDefault),
-               H5Dclose, "cannot create dataset " + name);
-}
-
-// Write row `row` (of `n` values; n = 0: one scalar) of an extendable dataset
-void append_row(hid_t dataset, hsize_t row, hsize_t n, hid_t mem_type, const void* data,
-                const std::string& name) {
-  const std::array<hsize_t, 2> dims{row + 1, n};
-  check(H5Dset_extent(dataset, dims.data()), "cannot extend " + name);
-  const Handle file_space = check(H5Dget_space(dataset), H5Sclose, "cannot select in " + name);
-  const std::array<hsize_t, 2> start{row, 0};
-  const std::array<hsize_t, 2> count{1, n};
-  check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr,
-                            count.data(), nullptr),
-        "cannot select in " + name);
-  const hsize_t mem_n = n > 0 ? n : 1;
-  const Handle mem_space =
-      check(H5Screate_simple(1, &mem_n, nullptr), H5Sclose, "cannot make a dataspace");
-  check(H5Dwrite(dataset, mem_type, mem_space.get(), file_space.get(), kDefault, data),
-        "cannot write " + name);
-}
 
 template <class T>
 void write_1d(hid_t parent, const std::string& name, hid_t type, const std::vector<T>& v) {
@@ -86,19 +43,20 @@ Handle latest_format_access() {
 struct Recorder::Impl {
   std::filesystem::path path;
   std::string where;  // "path: " for messages
+  int dimension = 2;
   std::size_t particles = 0;
   std::size_t frames = 0;
   std::size_t bodies = 0, gauges = 0, probes = 0;
   Handle file;
-  std::array<Handle, kFrameFields.size()> fields;  // /frames/x ... density
+  std::vector<Handle> fields;  // /frames/<frame_fields(dimension)>: x ... density (2D), position ... density (3D)
   Handle time, step, dt, count;                    // /frames/...
   std::vector<std::array<Handle, kBodyColumns.size()>> body_series;
   std::vector<Handle> gauge_series, probe_series;
-  std::vector<float> row;  // scratch: one field by id
+  std::vector<float> row;  // scratch: one field by id (3 values per particle for a vector)
   std::vector<double> times;  // of the frames written (for run.xdmf)
 
   Impl(const std::filesystem::path& p, const RunInfo& info)
-      : path(p), where(p.string() + ": "), particles(info.particles()), bodies(info.bodies.size()),
+      : path(p), where(p.string() + ": "), dimension(info.dimension), particles(info.particles()), bodies(info.bodies.size()),
         gauges(info.gauges.size()), probes(info.probes.size()) {}
 
   void flush() {
@@ -113,6 +71,8 @@ Recorder::Recorder(const std::filesystem::path& path, const RunInfo& info)
   try {
     if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) <= 0 || H5Zfilter_avail(H5Z_FILTER_SHUFFLE) <= 0)
       throw RecordError("this HDF5 library has no deflate/shuffle filter");
+    if (m.dimension != 2 && m.dimension != 3)
+      throw RecordError("a run of dimension " + std::to_string(m.dimension) + " (2 or 3 expected)");
 
     // SWMR needs the latest file format
     const Handle fapl = latest_format_access();
@@ -126,6 +86,7 @@ Recorder::Recorder(const std::filesystem::path& path, const RunInfo& info)
     // Root attributes: format, version, case and constants
     h5::write_attr(f, "format", kFormatName);
     h5::write_attr(f, "format_version", static_cast<long long>(kFormatVersion));
+    if (m.dimension == 3) h5::write_attr(f, "dimension", 3LL);  // absent: 2 (the files of before 3D)
     h5::write_attr(f, "flotsam_version", info.flotsam_version);
     h5::write_attr(f, "case_name", info.case_name);
     h5::write_attr(f, "status", std::string_view("running"));
@@ -136,11 +97,15 @@ Recorder::Recorder(const std::filesystem::path& path, const RunInfo& info)
     h5::write_attr(f, "eos_stiffness", info.eos_stiffness);
     h5::write_attr(f, "eos_gamma", info.eos_gamma);
     h5::write_attr(f, "background_pressure", info.background_pressure);
-    h5::write_attr(f, "gravity", std::vector<double>(info.gravity.begin(), info.gravity.end()));
-    h5::write_attr(f, "domain_min", std::vector<double>(info.domain_min.begin(), info.domain_min.end()));
-    h5::write_attr(f, "domain_max", std::vector<double>(info.domain_max.begin(), info.domain_max.end()));
-    h5::write_attr(f, "view_min", std::vector<double>(info.view_min.begin(), info.view_min.end()));
-    h5::write_attr(f, "view_max", std::vector<double>(info.view_max.begin(), info.view_max.end()));
+    // Vectors of `dimension` components (2D: the first two, as before 3D)
+    const auto vector_attr = [&](const char* name, const std::array<double, 3>& v) {
+      h5::write_attr(f, name, std::vector<double>(v.begin(), v.begin() + m.dimension));
+    };
+    vector_attr("gravity", info.gravity);
+    vector_attr("domain_min", info.domain_min);
+    vector_attr("domain_max", info.domain_max);
+    vector_attr("view_min", info.view_min);
+    vector_attr("view_max", info.view_max);
     h5::write_attr(f, "water_height", info.water_height);
     h5::write_attr(f, "end_time", info.end_time);
     h5::write_attr(f, "output_interval", info.output_interval);
@@ -163,9 +128,9 @@ Recorder::Recorder(const std::filesystem::path& path, const RunInfo& info)
       m.step = create_extendable(g.get(), "step", H5T_NATIVE_INT64, 0, false);
       m.dt = create_extendable(g.get(), "dt", H5T_NATIVE_DOUBLE, 0, false);
       m.count = create_extendable(g.get(), "count", H5T_NATIVE_UINT32, 0, false);
-      for (std::size_t k = 0; k < kFrameFields.size(); ++k)
-        m.fields[k] = create_extendable(g.get(), std::string(kFrameFields[k]), H5T_NATIVE_FLOAT,
-                                        m.particles, true);
+      for (const FrameField& field : frame_fields(m.dimension))
+        m.fields.push_back(
+            create_extendable(g.get(), std::string(field.name), H5T_NATIVE_FLOAT, m.particles, true, field.components));
     }
 
     // Time series (groups always there, possibly empty)
@@ -192,6 +157,7 @@ Recorder::Recorder(const std::filesystem::path& path, const RunInfo& info)
       for (const SeriesSite& s : info.gauges) {
         const Handle b = h5::group_create(g.get(), s.name);
         h5::write_attr(b.get(), "x", s.x);
+        if (m.dimension == 3) h5::write_attr(b.get(), "y", s.y);
         m.gauge_series.push_back(create_extendable(b.get(), "elevation", H5T_NATIVE_DOUBLE, 0, false));
       }
     }
@@ -201,6 +167,7 @@ Recorder::Recorder(const std::filesystem::path& path, const RunInfo& info)
         const Handle b = h5::group_create(g.get(), s.name);
         h5::write_attr(b.get(), "x", s.x);
         h5::write_attr(b.get(), "y", s.y);
+        if (m.dimension == 3) h5::write_attr(b.get(), "z", s.z);
         m.probe_series.push_back(create_extendable(b.get(), "pressure", H5T_NATIVE_DOUBLE, 0, false));
       }
     }
@@ -220,7 +187,7 @@ Recorder::Recorder(const std::filesystem::path& path, const RunInfo& info)
     // Checkpoint slots (written in place from here on)
     const auto paddles = static_cast<std::size_t>(std::count_if(
         info.body_geometry.begin(), info.body_geometry.end(), [](const BodyGeometry& g) { return g.paddle; }));
-    create_checkpoint_slots(f, m.particles, m.bodies, paddles);
+    create_checkpoint_slots(f, m.particles, m.bodies, paddles, m.dimension);
 
     // From here on only appends: readers may open the file while it grows
     m.flush();
@@ -257,11 +224,16 @@ Recorder::Recorder(const std::filesystem::path& path, const RunInfo& info, std::
       check(H5Dset_extent(d.get(), dims.data()), "cannot shorten /" + name);
       return d;
     };
+    // The file's dimension (attribute absent: 2) is the continued run's
+    const long long file_dimension = h5::has_attr(f, "dimension") ? h5::read_attr_int(f, "dimension") : 2;
+    if (file_dimension != m.dimension)
+      throw RecordError("the file records a run of dimension " + std::to_string(file_dimension) +
+                        ", the continued run has dimension " + std::to_string(m.dimension));
     m.time = keep("frames/time");
     m.step = keep("frames/step");
     m.dt = keep("frames/dt");
     m.count = keep("frames/count");
-    for (std::size_t k = 0; k < kFrameFields.size(); ++k) m.fields[k] = keep("frames/" + std::string(kFrameFields[k]));
+    for (const FrameField& field : frame_fields(m.dimension)) m.fields.push_back(keep("frames/" + std::string(field.name)));
     for (const std::string& name : info.bodies) {
       auto& cols = m.body_series.emplace_back();
       for (std::size_t k = 0; k < kBodyColumns.size(); ++k)
@@ -288,6 +260,9 @@ void Recorder::write_checkpoint(const State& state) {
   Impl& m = *impl_;
   if (!m.file) throw RecordError(m.where + "the recording is closed");
   try {
+    if (state.particles.dimension != m.dimension)
+      throw RecordError("a state of dimension " + std::to_string(state.particles.dimension) +
+                        " in a recording of dimension " + std::to_string(m.dimension));
     record::write_checkpoint(m.file.get(), state, m.frames, [&m] { m.flush(); });
   } catch (const RecordError& e) {
     throw RecordError(m.where + "checkpoint at frame " + std::to_string(m.frames) + ": " + e.what());
@@ -305,17 +280,35 @@ void Recorder::append(const Snapshot& frame, const FrameSeries& series) {
   const hsize_t row = m.frames;
   const hsize_t n = m.particles;
   try {
-    // Particle fields, scattered by id (removed particles stay NaN)
-    const std::array<const std::vector<float>*, kFrameFields.size()> src = {
-        &frame.x, &frame.y, &frame.vx, &frame.vy, &frame.pressure, &frame.density};
-    for (std::size_t k = 0; k < src.size(); ++k) {
-      m.row.assign(m.particles, std::numeric_limits<float>::quiet_NaN());
+    // Particle fields, scattered by id (removed particles stay NaN); a
+    // vector's components interleaved (x, y, z of particle 0, then 1, ...)
+    if (frame.dimension != m.dimension)
+      throw RecordError("a frame of dimension " + std::to_string(frame.dimension) + " in a recording of dimension " +
+                        std::to_string(m.dimension));
+    if (frame.id.size() != frame.size())
+      throw RecordError("the frame has " + std::to_string(frame.id.size()) + " ids for " +
+                        std::to_string(frame.size()) + " particles");
+    using Sources = std::array<const std::vector<float>*, 3>;
+    const std::array<Sources, kFrameFields2d.size()> sources2d = {
+        {{&frame.x}, {&frame.y}, {&frame.vx}, {&frame.vy}, {&frame.pressure}, {&frame.density}}};
+    const std::array<Sources, kFrameFields3d.size()> sources3d = {
+        {{&frame.x, &frame.y, &frame.z}, {&frame.vx, &frame.vy, &frame.vz}, {&frame.pressure}, {&frame.density}}};
+    const std::span<const FrameField> fields = frame_fields(m.dimension);
+    for (std::size_t k = 0; k < fields.size(); ++k) {
+      const Sources& src = m.dimension == 3 ? sources3d[k] : sources2d[k];
+      const auto c = static_cast<std::size_t>(fields[k].components);
+      for (std::size_t j = 0; j < c; ++j)
+        if (src[j]->size() != frame.size())
+          throw RecordError("the frame's " + std::string(fields[k].name) + " has " + std::to_string(src[j]->size()) +
+                            " values for " + std::to_string(frame.size()) + " particles");
+      m.row.assign(m.particles * c, std::numeric_limits<float>::quiet_NaN());
       for (std::size_t i = 0; i < frame.size(); ++i) {
         const std::uint32_t id = frame.id[i];
         if (id >= m.particles) throw RecordError("particle id " + std::to_string(id) + " out of range");
-        m.row[id] = (*src[k])[i];
+        for (std::size_t j = 0; j < c; ++j) m.row[id * c + j] = (*src[j])[i];
       }
-      append_row(m.fields[k].get(), row, n, H5T_NATIVE_FLOAT, m.row.data(), std::string(kFrameFields[k]));
+      append_row(m.fields[k].get(), row, n, H5T_NATIVE_FLOAT, m.row.data(), std::string(fields[k].name),
+                 fields[k].components);
     }
     // Time series (NaN where not given)
     const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -378,7 +371,7 @@ void Recorder::finish(std::string_view status) {
   }
   std::filesystem::path xdmf = m.path;
   xdmf.replace_extension(".xdmf");
-  write_xdmf(xdmf, m.path, m.particles, m.times);
+  write_xdmf(xdmf, m.path, m.particles, m.times, m.dimension);
 }
 
 std::size_t Recorder::frames_written() const { return impl_->frames; }

@@ -1,6 +1,7 @@
 #include "record/run_info.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <limits>
@@ -17,6 +18,7 @@ RunInfo make_run_info(const Model& model, const Snapshot& first, std::string cas
   info.case_name = model.case_name;
   info.case_text = std::move(case_text);
   info.flotsam_version = std::move(flotsam_version);
+  info.dimension = model.dimension;
   info.spacing = model.spacing;
   info.smoothing_length = model.smoothing_length;
   info.rest_density = model.rest_density;
@@ -30,6 +32,12 @@ RunInfo make_run_info(const Model& model, const Snapshot& first, std::string cas
   info.end_time = model.end_time;
   info.output_interval = model.output_interval;
 
+  // The vertical (y in 2D, z in 3D) and the coordinates of the first snapshot
+  const bool three_d = model.dimension == 3;
+  const std::size_t dims = three_d ? 3 : 2;
+  const std::size_t up = dims - 1;
+  const std::array<const std::vector<float>*, 3> coord = {&first.x, &first.y, three_d ? &first.z : &first.y};
+
   // Kinds by id; ids of the first snapshot are 0 .. N-1
   std::size_t n = 0;
   for (const std::uint32_t id : first.id) n = std::max<std::size_t>(n, std::size_t{id} + 1);
@@ -38,28 +46,36 @@ RunInfo make_run_info(const Model& model, const Snapshot& first, std::string cas
   for (std::size_t k = 0; k < first.size(); ++k) {
     info.kind[first.id[k]] = first.kind[k];
     if (first.kind[k] == 0) {
-      lo = std::min(lo, static_cast<double>(first.y[k]));
-      hi = std::max(hi, static_cast<double>(first.y[k]));
+      lo = std::min(lo, static_cast<double>((*coord[up])[k]));
+      hi = std::max(hi, static_cast<double>((*coord[up])[k]));
     }
   }
   info.water_height = hi >= lo ? hi - lo : 0.0;
 
   // View: the bounding box of every particle at t = 0 (tank walls included),
   // half a spacing around it and a fifth of its height above it for splashes
-  std::array<double, 2> bmin{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
-  std::array<double, 2> bmax{-bmin[0], -bmin[1]};
-  for (std::size_t k = 0; k < first.size(); ++k) {
-    bmin = {std::min(bmin[0], static_cast<double>(first.x[k])), std::min(bmin[1], static_cast<double>(first.y[k]))};
-    bmax = {std::max(bmax[0], static_cast<double>(first.x[k])), std::max(bmax[1], static_cast<double>(first.y[k]))};
-  }
-  if (!(bmax[0] > bmin[0] && bmax[1] > bmin[1])) {
+  // (2D: the first two components; the third stays 0)
+  const double inf = std::numeric_limits<double>::infinity();
+  std::array<double, 3> bmin{inf, inf, 0.0}, bmax{-inf, -inf, 0.0};
+  if (three_d) bmin[2] = inf, bmax[2] = -inf;
+  for (std::size_t k = 0; k < first.size(); ++k)
+    for (std::size_t d = 0; d < dims; ++d) {
+      bmin[d] = std::min(bmin[d], static_cast<double>((*coord[d])[k]));
+      bmax[d] = std::max(bmax[d], static_cast<double>((*coord[d])[k]));
+    }
+  bool spread = true;
+  for (std::size_t d = 0; d < dims; ++d) spread = spread && bmax[d] > bmin[d];
+  if (!spread) {
     bmin = model.domain_min;
     bmax = model.domain_max;
   }
   const double m = 0.5 * model.spacing;
-  info.view_min = {std::max(model.domain_min[0], bmin[0] - m), std::max(model.domain_min[1], bmin[1] - m)};
-  info.view_max = {std::min(model.domain_max[0], bmax[0] + m),
-                   std::min(model.domain_max[1], bmax[1] + m + 0.2 * (bmax[1] - bmin[1]))};
+  for (std::size_t d = 0; d < dims; ++d) {
+    double top = bmax[d] + m;
+    if (d == up) top += 0.2 * (bmax[d] - bmin[d]);
+    info.view_min[d] = std::max(model.domain_min[d], bmin[d] - m);
+    info.view_max[d] = std::min(model.domain_max[d], top);
+  }
 
   // Outlines about the centre of mass (a circle as a 96-gon), moorings, gauges
   constexpr int kCircleVertices = 96;
@@ -79,8 +95,8 @@ RunInfo make_run_info(const Model& model, const Snapshot& first, std::string cas
   }
   for (const MooringModel& l : model.moorings)
     info.moorings.push_back({model.bodies.at(l.body).name, l.anchor, l.attachment});
-  for (const GaugeSpec& g : model.gauges) info.gauges.push_back({g.name, g.x, 0.0});
-  for (const ProbeSpec& p : model.probes) info.probes.push_back({p.name, p.position[0], p.position[1]});
+  for (const GaugeSpec& g : model.gauges) info.gauges.push_back({g.name, g.x, 0.0, 0.0});
+  for (const ProbeSpec& p : model.probes) info.probes.push_back({p.name, p.position[0], p.position[1], 0.0});
   return info;
 }
 

@@ -18,11 +18,13 @@ struct Snapshot;
 
 namespace record {
 
-// A named point where a time series is sampled (wave gauge: x; probe: x, y).
+// A named point where a time series is sampled (wave gauge: x, and y in 3D;
+// probe: x, y, and z in 3D).
 struct SeriesSite {
   std::string name;
   double x = 0.0;  // m
-  double y = 0.0;  // m (probes)
+  double y = 0.0;  // m (probes; gauges in 3D)
+  double z = 0.0;  // m (probes in 3D)
 };
 
 // A rigid body's outline (what pictures of the run draw), and a mooring line.
@@ -43,7 +45,10 @@ struct RunInfo {
   std::string resolved_case_text;  // the scene after --set overrides, saved as TOML ("" if not known)
   std::string flotsam_version;
 
-  // Constants a viewer or a post-processor needs
+  int dimension = 2;  // 2 (x, y; y up) or 3 (x, y, z; z up)
+
+  // Constants a viewer or a post-processor needs. The vectors have 3
+  // components; a 2D run uses (and its file holds) the first 2, the third is 0.
   double spacing = 0.0;              // dx, m
   double smoothing_length = 0.0;     // h, m
   double rest_density = 0.0;         // rho0, kg/m^3
@@ -51,12 +56,12 @@ struct RunInfo {
   double eos_stiffness = 0.0;        // B, Pa
   double eos_gamma = 7.0;            // -
   double background_pressure = 0.0;  // Pa
-  std::array<double, 2> gravity{0.0, -9.81};    // m/s^2
-  std::array<double, 2> domain_min{0.0, 0.0};   // m
-  std::array<double, 2> domain_max{0.0, 0.0};   // m
-  std::array<double, 2> view_min{0.0, 0.0};     // m: what a picture of the run shows: the
-  std::array<double, 2> view_max{0.0, 0.0};     //   particles at t = 0, plus headroom for splashes
-  double water_height = 0.0;         // height of the water at t = 0 (max - min fluid y), m
+  std::array<double, 3> gravity{0.0, -9.81, 0.0};    // m/s^2
+  std::array<double, 3> domain_min{0.0, 0.0, 0.0};   // m
+  std::array<double, 3> domain_max{0.0, 0.0, 0.0};   // m
+  std::array<double, 3> view_min{0.0, 0.0, 0.0};     // m: what a picture of the run shows: the
+  std::array<double, 3> view_max{0.0, 0.0, 0.0};     //   particles at t = 0, plus headroom for splashes
+  double water_height = 0.0;         // height of the water at t = 0 (max - min fluid y; z in 3D), m
   double end_time = 0.0;             // s
   double output_interval = 0.0;      // s
 

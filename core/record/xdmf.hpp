@@ -11,12 +11,14 @@
 namespace flotsam::record {
 
 // The XDMF text for `h5_file_name` (relative to the .xdmf, e.g. "run.h5")
-// with `particles` particles and one grid per frame time.
+// with `particles` particles and one grid per frame time; a 2D run's
+// geometry is X_Y (/frames/x, /frames/y), a 3D run's (dimension 3) XYZ
+// (/frames/position) with the vector attribute velocity.
 std::string xdmf_text(const std::string& h5_file_name, std::size_t particles,
-                      const std::vector<double>& times);
+                      const std::vector<double>& times, int dimension = 2);
 
 // Write it to `xdmf_path`, naming `h5_path` by its file name. Throws RecordError.
 void write_xdmf(const std::filesystem::path& xdmf_path, const std::filesystem::path& h5_path,
-                std::size_t particles, const std::vector<double>& times);
+                std::size_t particles, const std::vector<double>& times, int dimension = 2);
 
 }  // namespace flotsam::record

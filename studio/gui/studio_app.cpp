@@ -319,7 +319,7 @@ bool StudioApp::open(const fs::path& path, std::string& error) {
       replay_ = std::move(r);
       mode_ = Mode::replay;
       const auto& info = replay_->reader->info();
-      view_.fit(info.view_min, info.view_max);
+      view_.fit({info.view_min[0], info.view_min[1]}, {info.view_max[0], info.view_max[1]});
       fit_pending_ = false;
     } else {
       session::SceneEditor e = session::SceneEditor::load(path);
