@@ -64,8 +64,11 @@ int info_command(const InfoOptions& options, std::ostream& out, std::ostream& er
     out << '\n';
     out << "spacing:   " << number(i.spacing) << " m; rest density " << number(i.rest_density)
         << " kg/m^3; sound speed " << number(i.sound_speed) << " m/s\n";
-    out << "domain:    [" << number(i.domain_min[0]) << ", " << number(i.domain_max[0]) << "] x ["
-        << number(i.domain_min[1]) << ", " << number(i.domain_max[1]) << "] m\n";
+    // The domain per direction; a 3D run says so (a 2D run's line is as before 3D)
+    out << "domain:    ";
+    for (int d = 0; d < i.dimension; ++d)
+      out << (d > 0 ? " x [" : "[") << number(i.domain_min[d]) << ", " << number(i.domain_max[d]) << "]";
+    out << " m" << (i.dimension == 3 ? " (3D, z up)" : "") << '\n';
     out << "bodies:    " << names(i.bodies) << '\n';
     out << "gauges:    " << names(i.gauges) << '\n';
     out << "probes:    " << names(i.probes) << '\n';
