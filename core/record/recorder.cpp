@@ -56,8 +56,8 @@ struct Recorder::Impl {
   std::vector<double> times;  // of the frames written (for run.xdmf)
 
   Impl(const std::filesystem::path& p, const RunInfo& info)
-      : path(p), where(p.string() + ": "), dimension(info.dimension), particles(info.particles()), bodies(info.bodies.size()),
-        gauges(info.gauges.size()), probes(info.probes.size()) {}
+      : path(p), where(p.string() + ": "), dimension(info.dimension), particles(info.particles()),
+        bodies(info.bodies.size()), gauges(info.gauges.size()), probes(info.probes.size()) {}
 
   void flush() {
     check(H5Fflush(file.get(), H5F_SCOPE_GLOBAL), where + "cannot flush");
@@ -233,7 +233,8 @@ Recorder::Recorder(const std::filesystem::path& path, const RunInfo& info, std::
     m.step = keep("frames/step");
     m.dt = keep("frames/dt");
     m.count = keep("frames/count");
-    for (const FrameField& field : frame_fields(m.dimension)) m.fields.push_back(keep("frames/" + std::string(field.name)));
+    for (const FrameField& field : frame_fields(m.dimension))
+      m.fields.push_back(keep("frames/" + std::string(field.name)));
     for (const std::string& name : info.bodies) {
       auto& cols = m.body_series.emplace_back();
       for (std::size_t k = 0; k < kBodyColumns.size(); ++k)

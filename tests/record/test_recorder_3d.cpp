@@ -174,7 +174,8 @@ TEST(Recorder3d, LayoutIsDimensionPositionAndVelocityOfThreeComponents) {
   EXPECT_EQ(extent_of(f, "frames/velocity"), (std::vector<hsize_t>{3, 5, 3}));
   EXPECT_EQ(extent_of(f, "frames/pressure"), (std::vector<hsize_t>{3, 5}));
   EXPECT_EQ(extent_of(f, "frames/density"), (std::vector<hsize_t>{3, 5}));
-  for (const char* name : {"frames/x", "frames/y", "frames/vx", "frames/vy"}) EXPECT_LE(H5Lexists(f, name, H5P_DEFAULT), 0) << name;
+  for (const char* name : {"frames/x", "frames/y", "frames/vx", "frames/vy"})
+    EXPECT_LE(H5Lexists(f, name, H5P_DEFAULT), 0) << name;
   // Chunked one frame per chunk, shuffled and deflated, as the 2D fields
   const hid_t d = H5Dopen2(f, "frames/position", H5P_DEFAULT);
   const hid_t dcpl = H5Dget_create_plist(d);

@@ -35,7 +35,8 @@ struct Script {
 // /usr/bin/python3 xdmf_vtk_read.py XDMF FRAME, its output parsed
 Script read_with_vtk(const fs::path& xdmf, int frame) {
   const std::string script = std::string(FLOTSAM_SOURCE_DIR) + "/tests/record/xdmf_vtk_read.py";
-  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + xdmf.string() + "' " + std::to_string(frame) + " 2>&1";
+  const std::string cmd =
+      "/usr/bin/python3 '" + script + "' '" + xdmf.string() + "' " + std::to_string(frame) + " 2>&1";
   Script s;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return s;
