@@ -40,13 +40,17 @@ std::string CsvFrameWriter::frame_file_name(std::size_t frame) {
 }
 
 std::string frame_csv(const Snapshot& f) {
-  std::string out = "x,y,vx,vy,pressure,density,kind,id\n";
-  out.reserve(out.size() + f.size() * 96);
+  // 3D frames have z and vz after y and vy.
+  const bool three_d = f.dimension == 3;
+  std::string out = three_d ? "x,y,z,vx,vy,vz,pressure,density,kind,id\n" : "x,y,vx,vy,pressure,density,kind,id\n";
+  out.reserve(out.size() + f.size() * (three_d ? 128 : 96));
   for (std::size_t i = 0; i < f.size(); ++i) {
     append_number(out, f.x[i]);        out += ',';
     append_number(out, f.y[i]);        out += ',';
+    if (three_d) { append_number(out, f.z[i]); out += ','; }
     append_number(out, f.vx[i]);       out += ',';
     append_number(out, f.vy[i]);       out += ',';
+    if (three_d) { append_number(out, f.vz[i]); out += ','; }
     append_number(out, f.pressure[i]); out += ',';
     append_number(out, f.density[i]);  out += ',';
     append_number(out, static_cast<unsigned>(f.kind[i])); out += ',';

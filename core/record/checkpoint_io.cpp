@@ -194,8 +194,8 @@ std::optional<Checkpoint> read_checkpoint(hid_t file) {
   h5::read_prefix(s, "particles/kind", H5T_NATIVE_UINT8, st.particles.kind.data(), n);
   h5::read_prefix(s, "particles/id", H5T_NATIVE_UINT32, st.particles.id.data(), n);
   // Each array's length from its lengths dataset, checked against the file, then its values.
-  const auto read_arrays = [&](const char* lengths_name, std::size_t count, auto&& for_each) {
-    std::vector<long long> lengths(count);
+  const auto read_arrays = [&](const char* lengths_name, std::size_t arrays, auto&& for_each) {
+    std::vector<long long> lengths(arrays);
     h5::read_prefix(s, lengths_name, H5T_NATIVE_LLONG, lengths.data(), lengths.size());
     std::size_t k = 0;
     for_each(st, [&](const char* path, std::vector<Real>& a) {

@@ -69,7 +69,8 @@ Compiled compile(const Scene& scene) {
   m.particle_mass = m.rest_density * lattice.volume();  // walls too: one mass for all particles
   m.smoothing_length = scene.fluid.smoothing * m.spacing;
   m.support_radius = 2.0 * m.smoothing_length;
-  m.gravity = {scene.fluid.gravity[0], scene.fluid.gravity[1], 0.0};
+  m.gravity = scene.fluid.gravity;
+  if (dim == 2) m.gravity[2] = 0.0;  // a 2D scene has no z
   m.kernel = scene.fluid.kernel;
   m.viscosity = scene.fluid.viscosity.model;
   m.artificial_alpha = scene.fluid.viscosity.alpha;
