@@ -51,7 +51,8 @@ class DamBreakFront final : public ReferenceMeasure {
  public:
   DamBreakFront(const Scene& scene, const Model& model, const std::string& refdata) : model_(model) {
     L_ = scene.water[0].max[0] - scene.water[0].min[0];
-    const double g = std::hypot(scene.fluid.gravity[0], scene.fluid.gravity[1]);
+    const Vec3d& gv = scene.fluid.gravity;
+    const double g = std::sqrt(gv[0] * gv[0] + gv[1] * gv[1] + gv[2] * gv[2]);  // (z = 0 in 2D)
     t_of_T_ = 1.0 / std::sqrt(2.0 * g / L_);
     mm_ = read_reference_curve(refdata + "/martin_moyce_1952_n2_a1.125in.txt");
     ko_ = read_reference_curve(refdata + "/koshizuka_oka_1996_front.txt");
@@ -222,9 +223,13 @@ std::unique_ptr<ReferenceMeasure> none(const std::string& kind, const std::strin
 
 bool is_dam_break(const Scene& s) {
   if (s.water.size() != 1 || !s.bodies.empty() || s.tank.water_depth > 0) return false;
+  // The column's height is along the vertical: y in 2D, z in 3D (where it
+  // spans the tank's breadth: a slab of the 2D flow).
   const WaterBlock& w = s.water[0];
-  const double L = w.max[0] - w.min[0], H = w.max[1] - w.min[1];
-  return w.min[0] == 0.0 && w.min[1] == 0.0 && L > 0 && std::abs(H / L - 2.0) < 0.01;
+  const int up = s.dimension() - 1;
+  const double L = w.max[0] - w.min[0], H = w.max[up] - w.min[up];
+  const bool full_breadth = up == 1 || (w.min[1] == 0.0 && w.max[1] == s.tank.size[1]);
+  return w.min[0] == 0.0 && w.min[up] == 0.0 && full_breadth && L > 0 && std::abs(H / L - 2.0) < 0.01;
 }
 
 std::string reference_kind_name(const Scene& scene) {
@@ -246,10 +251,12 @@ std::unique_ptr<ReferenceMeasure> reference_measure(const Scene& scene, const Mo
       return std::make_unique<DamBreakFront>(scene, model, refdata);
     case ReferenceKind::hydrostatic_pressure:
       if (!scene.bodies.empty() || !scene.water.empty() || !scene.paddles.empty() ||
-          scene.initial_flow.type != InitialFlowType::none || scene.fluid.gravity[0] != 0.0)
+          scene.initial_flow.type != InitialFlowType::none || scene.fluid.gravity[0] != 0.0 ||
+          (scene.dimension() == 3 && scene.fluid.gravity[1] != 0.0))
         return none(kind, "not still water alone in the tank under vertical gravity");
       return std::make_unique<HydrostaticPressure>(scene, model);
     case ReferenceKind::floating_equilibrium: {
+      if (scene.dimension() == 3) return none(kind, "Archimedes' height is measured for 2D cases here");
       const BodySpec& b = scene.bodies.at(0);
       const double area = model.bodies.at(0).mass / model.rest_density;
       if (b.shape.type == ShapeType::cylinder)

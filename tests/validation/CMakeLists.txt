@@ -7,10 +7,10 @@ flotsam_add_test(validation_tests
 target_compile_definitions(validation_tests PRIVATE
   FLOTSAM_VALIDATION_OUT="${PROJECT_BINARY_DIR}/validation")
 
-# 3D (issue 18) at CI resolution: the hydrostatic tank and the 2D dam break
+# 3D (issue 18) at CI resolution: the 2D dam break
 # extruded into a periodic slab, against the 2D run.
 flotsam_add_test(validation_3d_tests
-  SOURCES validation_support.cpp hydrostatic_3d_test.cpp dam_break_slab_test.cpp
+  SOURCES validation_support.cpp dam_break_slab_test.cpp
   LIBS flotsam_measure flotsam_scene
   LABELS validation)
 target_compile_definitions(validation_3d_tests PRIVATE

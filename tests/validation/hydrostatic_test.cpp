@@ -1,4 +1,4 @@
-// Hydrostatic tank (cases/hydrostatic.toml): after settling, the pressure on
+// Hydrostatic tank (cases/hydrostatic.toml, and in 3D cases/hydrostatic-3d.toml): after settling, the pressure on
 // the centre line is within 2% of rho g (H - y) below the top 3 dx, and the
 // particles are still: mean speed below 1e-3 sqrt(g H). The error is
 // measure/hydrostatic_error.hpp's (flotsam bench reports the same).
@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "measure/energy.hpp"
 #include "measure/hydrostatic_error.hpp"
@@ -22,20 +23,25 @@
 namespace flotsam {
 namespace {
 
-TEST(Hydrostatic, PressureProfileAndStillness) {
-  const double g = 9.81, rho = 1000.0, width = 1.0;  // cases/hydrostatic.toml
-  Compiled c = validation::load_case("hydrostatic");
+// The tank of cases/NAME.toml, `width` (x) by `breadth` (y, 3D; 1 in 2D),
+// with still water `depth` deep: the level, the pressure on the vertical
+// centre line (y in 2D, z in 3D) and the stillness after settling.
+void check_hydrostatic(const std::string& name, int dimension, double width, double breadth, double depth) {
+  const double g = 9.81, rho = 1000.0;
+  Compiled c = validation::load_case(name);
+  ASSERT_EQ(c.model.dimension, dimension);
   const double dx = c.model.spacing;
-  // Still-water level from the water volume (particle count x area per
-  // particle over the tank width), not the nominal depth: the lattice rows
+  // Still-water level from the water volume (particle count x volume per
+  // particle over the tank's area), not the nominal depth: the lattice rows
   // need not end exactly at water_depth.
-  const double H0 = static_cast<double>(c.model.initial_fluid) * c.model.particle_mass / rho / width;
-  EXPECT_NEAR(H0, 1.0, dx);
+  const double H0 = static_cast<double>(c.model.initial_fluid) * c.model.particle_mass / rho / (width * breadth);
+  EXPECT_NEAR(H0, depth, dx);
 
   // The centre line from one spacing above the floor to 3 dx below the
   // surface; the pressure averaged over the last 0.5 s, sampled every 0.01 s
   // (measure/hydrostatic_error.hpp).
-  HydrostaticProfile profile({.x = 0.5, .tank_width = width, .spacing = dx, .rest_level = H0,
+  HydrostaticProfile profile({.x = 0.5 * width, .y = 0.5 * breadth, .tank_width = width, .tank_breadth = breadth,
+                              .spacing = dx, .rest_level = H0,
                               .fluid = {rho, g, c.model.eos_stiffness, c.model.eos_gamma},
                               .interpolation = {c.model.kernel, c.model.smoothing_length, c.model.particle_mass}});
   double last_speed = 0.0;
@@ -51,13 +57,21 @@ TEST(Hydrostatic, PressureProfileAndStillness) {
   EXPECT_NEAR(H0 - H, rho * g * H0 * H0 / (2 * K), 0.25 * rho * g * H0 * H0 / (2 * K));
   std::vector<std::vector<double>> rows;
   for (const HydrostaticRow& row : r.rows) rows.push_back({row.y, row.pressure, row.exact, row.relative_error});
-  validation::write_csv("hydrostatic_profile.csv", "y,pressure,exact,relative_error", rows);
+  validation::write_csv(name + "_profile.csv", dimension == 3 ? "z,pressure,exact,relative_error"
+                                                              : "y,pressure,exact,relative_error", rows);
   const double limit = 1e-3 * std::sqrt(g * H);
-  std::printf("hydrostatic: level %.5f m (%.5f m at rest density), worst pressure error %.2f%%, mean speed %.2e m/s (limit %.2e)\n",
-              H, H0, 100 * r.worst, last_speed, limit);
+  std::printf("%s: level %.5f m (%.5f m at rest density), worst pressure error %.2f%% over %zu points, "
+              "mean speed %.2e m/s (limit %.2e)\n",
+              name.c_str(), H, H0, 100 * r.worst, r.rows.size(), last_speed, limit);
+  ASSERT_GE(r.rows.size(), 8u);
   EXPECT_LT(r.worst, 0.02);
   EXPECT_LT(last_speed, limit);
 }
+
+TEST(Hydrostatic, PressureProfileAndStillness) { check_hydrostatic("hydrostatic", 2, 1.0, 1.0, 1.0); }
+
+// 3D (issue 18, validation 1): still water 0.3 m deep in a 0.3 m x 0.3 m tank.
+TEST(Hydrostatic3D, PressureProfileAndStillness) { check_hydrostatic("hydrostatic-3d", 3, 0.3, 0.3, 0.3); }
 
 }  // namespace
 }  // namespace flotsam
