@@ -13,22 +13,29 @@ namespace flotsam {
 namespace {
 
 template <class Kernel>
-double height(const Snapshot& s, double x, const InterpolationOptions& o, double spacing) {
-  const Kernel kernel(o.smoothing_length);
+double height(const Snapshot& s, double x, double y, const InterpolationOptions& o, double spacing) {
+  const bool three_d = s.dimension == 3;
+  const Kernel kernel(static_cast<Real>(o.smoothing_length), s.dimension);
   const double support = 2 * o.smoothing_length;
-  // The water within a support of the line, highest first.
-  std::vector<std::array<double, 3>> near;  // y, dx, volume
+  // The vertical (y in 2D, z in 3D) of each particle.
+  const std::vector<float>& up = three_d ? s.z : s.y;
+  // The water within a support of the line: its height, its distance from
+  // the line across (2D: signed along x; 3D: in the x-y plane), its volume.
+  std::vector<std::array<double, 3>> near;  // height, across, volume
   double top = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s.kind[i] != 0 || std::abs(s.x[i] - x) >= support) continue;
-    near.push_back({s.y[i], s.x[i] - x, o.particle_mass / s.density[i]});
-    top = std::max(top, static_cast<double>(s.y[i]));
+    const double across = three_d ? std::hypot(s.x[i] - x, s.y[i] - y) : s.x[i] - x;
+    if (three_d && across >= support) continue;
+    near.push_back({up[i], across, o.particle_mass / s.density[i]});
+    top = std::max(top, static_cast<double>(up[i]));
   }
   if (near.empty()) return -std::numeric_limits<double>::infinity();
-  auto kernel_sum = [&](double y) {
+  // The kernel sum at height `level` on the line.
+  auto kernel_sum = [&](double level) {
     double sum = 0;
     for (const auto& q : near) {
-      const double r = std::hypot(q[1], q[0] - y);
+      const double r = std::hypot(q[1], q[0] - level);
       if (r < support) sum += q[2] * kernel.value(static_cast<Real>(r));
     }
     return sum;
@@ -54,8 +61,13 @@ double height(const Snapshot& s, double x, const InterpolationOptions& o, double
 }  // namespace
 
 double surface_height(const Snapshot& snap, double x, const InterpolationOptions& options, double spacing) {
-  if (options.kernel == KernelType::wendland) return height<WendlandC2Kernel>(snap, x, options, spacing);
-  return height<CubicSplineKernel>(snap, x, options, spacing);
+  return surface_height_xy(snap, x, 0.0, options, spacing);
+}
+
+double surface_height_xy(const Snapshot& snap, double x, double y, const InterpolationOptions& options,
+                         double spacing) {
+  if (options.kernel == KernelType::wendland) return height<WendlandC2Kernel>(snap, x, y, options, spacing);
+  return height<CubicSplineKernel>(snap, x, y, options, spacing);
 }
 
 }  // namespace flotsam
