@@ -39,15 +39,13 @@ double expected_max_speed(const Scene& scene, const ParticleArrays& p, double ro
 // What a 3D scene cannot have yet: a CompileError naming it.
 void check_3d_support(const Scene& scene) {
   const auto unsupported = [](const std::string& what) {
-    throw CompileError(what + " are not simulated in 3D yet (3D cases have water, walls and periodic directions; "
-                              "bodies, paddles and measurements in 3D follow)");
+    throw CompileError(what + " are not simulated in 3D yet (3D cases have water, walls, periodic directions, "
+                              "a beach, damping zones, wave gauges and pressure probes; bodies and paddles in 3D "
+                              "follow)");
   };
   if (!scene.bodies.empty()) unsupported("bodies ([[body]])");
   if (!scene.moorings.empty()) unsupported("moorings ([[mooring]])");
   if (!scene.paddles.empty()) unsupported("paddles ([[paddle]])");
-  if (scene.beach) unsupported("beaches ([beach])");
-  if (!scene.gauges.empty()) unsupported("wave gauges ([[gauge]])");
-  if (!scene.probes.empty()) unsupported("pressure probes ([[probe]])");
   if (scene.initial_flow.type != InitialFlowType::none) unsupported("initial flows ([initial_flow])");
 }
 

@@ -10,10 +10,12 @@
 namespace flotsam {
 
 // [beach]: the surface rises at `slope` from (toe_x, 0) to the end of the
-// tank. Wall particles (dynamic boundary, as the tank walls) in `layers`
-// lines parallel to it at (k + 1/2) dx below it, dx apart along it, inside
-// the tank; the water below it or within half a spacing above it is removed
-// (so the water meets the true surface, as at bodies) and ids renumbered.
+// tank (3D: a plane z = slope (x - toe_x) across the tank's whole width y).
+// Wall particles (dynamic boundary, as the tank walls) in `layers` lines
+// parallel to it at (k + 1/2) dx below it, dx apart along it, inside the
+// tank (3D: that section repeated at the floor's rows y = (i + 1/2) dx); the
+// water below it or within half a spacing above it is removed (so the water
+// meets the true surface, as at bodies) and ids renumbered.
 void add_beach(const Scene& scene, double spacing, int layers, ParticleArrays& particles);
 
 // Depth of the still water as sampled: the top of the last lattice row below
@@ -24,9 +26,11 @@ double still_water_depth(const Scene& scene, const WaterLattice& lattice);
 double beach_height(const Scene& scene, double x);
 
 // [[probe]]s into m.probes: a probe closer than a kernel support 2h to the
-// floor, the side walls, the beach or a paddle's face at its furthest stroke
-// is moved straight away from it to a support's distance, with a warning in
-// m.warnings naming the probe. Needs m.support_radius and the paddles in m.bodies.
+// floor, the walls at x = 0 and x = lx (3D: also y = 0 and y = ly, unless y
+// is periodic), the beach or a paddle's face at its furthest stroke is moved
+// straight away from it (along the wall's normal) to a support's distance,
+// with a warning in m.warnings naming the probe. Needs m.support_radius and
+// the paddles in m.bodies.
 void place_probes(const Scene& scene, Model& m);
 
 }  // namespace flotsam

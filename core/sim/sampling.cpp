@@ -123,10 +123,17 @@ ParticleArrays sample_tank(const Scene& scene, const WaterLattice& lattice, int 
 }
 
 void remove_water(ParticleArrays& p, const std::function<bool(double x, double y)>& remove) {
+  remove_water_at(p, [&](const Vec3d& at) { return remove(at[0], at[1]); });
+}
+
+void remove_water_at(ParticleArrays& p, const std::function<bool(const Vec3d& at)>& remove) {
+  const bool three_d = p.dimension == 3;
   std::size_t kept = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] == ParticleKind::fluid && remove(p.x[i], p.y[i])) continue;
+    const Vec3d at{p.x[i], p.y[i], three_d ? p.z[i] : 0.0};
+    if (p.kind[i] == ParticleKind::fluid && remove(at)) continue;
     p.x[kept] = p.x[i]; p.y[kept] = p.y[i]; p.vx[kept] = p.vx[i]; p.vy[kept] = p.vy[i];
+    if (three_d) { p.z[kept] = p.z[i]; p.vz[kept] = p.vz[i]; }
     p.density[kept] = p.density[i]; p.pressure[kept] = p.pressure[i]; p.kind[kept] = p.kind[i];
     p.id[kept] = static_cast<std::uint32_t>(kept);
     ++kept;

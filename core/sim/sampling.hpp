@@ -55,4 +55,8 @@ ParticleArrays sample_tank(const Scene& scene, const WaterLattice& lattice, int 
 // 2D particle sets.
 void remove_water(ParticleArrays& p, const std::function<bool(double x, double y)>& remove);
 
+// The same for particle sets of either dimension: remove(at) with at the
+// particle's (x, y, z) (z = 0 in 2D); z and vz are kept in 3D.
+void remove_water_at(ParticleArrays& p, const std::function<bool(const Vec3d& at)>& remove);
+
 }  // namespace flotsam

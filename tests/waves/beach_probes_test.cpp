@@ -1,6 +1,6 @@
 // compile() for the wave flume: the beach's wall particles and the water it
-// removes, probes moved off the walls, paddle strokes for the water as
-// sampled, and Madsen's second-order paddle term.
+// removes, probes moved off the walls (2D and 3D), paddle strokes for the
+// water as sampled, and Madsen's second-order paddle term.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -91,6 +91,104 @@ TEST(Probes, MovedAKernelSupportOffWallsWithAWarning) {
     EXPECT_NE(w.find("kernel support"), std::string::npos) << w;
   }
   EXPECT_EQ(moved, 4u);
+}
+
+// A 3D flume 2 m long, 0.4 m wide (y), 1 m high (z), water 0.5 m deep, and
+// its 2D section (x, z as x, y).
+Scene flume_3d() {
+  Scene s = make_scene(3);
+  s.fluid.spacing = 0.05;
+  s.tank.size = {2.0, 0.4, 1.0};
+  s.tank.water_depth = 0.5;
+  return s;
+}
+
+TEST(Beach3d, WallParticlesInLayersUnderThePlaneAcrossTheTankAndNoWaterUnderIt) {
+  Scene s = flume_3d();
+  const Compiled plain = compile(s);
+  s.beach = BeachSpec{1.0, 0.25};
+  const Compiled c = compile(s);  // compiles in 3D
+  const double dx = 0.05, norm = std::sqrt(1 + 0.25 * 0.25);
+  const int layers = wall_layers(dx, c.model.support_radius);
+  const ParticleArrays& p = c.state.particles;
+  ASSERT_EQ(p.dimension, 3);
+  // Signed distance above the plane z = 0.25 (x - 1).
+  auto above = [&](std::size_t i) { return (p.z[i] - 0.25 * (p.x[i] - 1.0)) / norm; };
+  std::size_t beach_walls = 0;
+  std::vector<std::size_t> per_layer(static_cast<std::size_t>(layers), 0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    EXPECT_EQ(p.id[i], i);
+    if (p.x[i] < 1.0) continue;
+    if (p.kind[i] == ParticleKind::fluid) {
+      EXPECT_GE(above(i), 0.5 * dx - 1e-6) << p.x[i] << " " << p.y[i] << " " << p.z[i];
+    }
+    if (p.kind[i] == ParticleKind::wall && p.z[i] >= 0 && p.x[i] <= 2.0 && p.y[i] >= 0 && p.y[i] <= 0.4) {
+      ++beach_walls;
+      // On layer k, (k + 1/2) dx under the plane, and on the floor's rows across.
+      const double k = -above(i) / dx - 0.5;
+      ASSERT_NEAR(k, std::round(k), 1e-9) << p.x[i] << " " << p.z[i];
+      ASSERT_GE(std::lround(k), 0);
+      ASSERT_LT(std::lround(k), layers);
+      ++per_layer[static_cast<std::size_t>(std::lround(k))];
+      const double row = p.y[i] / dx - 0.5;
+      EXPECT_NEAR(row, std::round(row), 1e-9) << p.y[i];
+    }
+  }
+  for (std::size_t n : per_layer) EXPECT_GT(n, 0u);
+  // The 2D beach's section (the same lines in x-z) at each of the 8 rows across.
+  Scene section = flume();
+  section.tank.size = {2.0, 1.0};
+  section.tank.water_depth = 0.5;
+  section.beach = BeachSpec{1.0, 0.25};
+  const Compiled c2 = compile(section);
+  std::size_t section_walls = 0;
+  for (std::size_t i = 0; i < c2.state.particles.size(); ++i) {
+    const ParticleArrays& q = c2.state.particles;
+    section_walls += q.kind[i] == ParticleKind::wall && q.x[i] >= 1.0 && q.y[i] >= 0 && q.x[i] <= 2.0;
+  }
+  EXPECT_EQ(beach_walls, 8 * section_walls);
+  // The water removed: the wedge under the plane (1 x 0.25 / 2 m^2) and the
+  // half-spacing strip above it, across 0.4 m, at dx^3 per particle.
+  const double removed = static_cast<double>(count(plain, ParticleKind::fluid) - count(c, ParticleKind::fluid));
+  EXPECT_NEAR(removed, (0.125 + 0.5 * dx * 1.0 * norm) * 0.4 / (dx * dx * dx), 0.05 * removed);
+}
+
+TEST(Probes3d, MovedAKernelSupportOffTheWallsTheFloorAndTheBeach) {
+  Scene s = flume_3d();
+  s.beach = BeachSpec{1.0, 0.25};
+  s.probes = {{"mid", {0.5, 0.2, 0.3}, "case.toml:30:1"}, {"front", {0.5, 0.01, 0.3}, ""},
+              {"back", {0.5, 0.395, 0.3}, ""},         {"floor", {0.5, 0.2, 0.01}, ""},
+              {"end", {0.01, 0.2, 0.3}, ""},           {"beach", {1.6, 0.2, 0.16}, ""}};
+  const Compiled c = compile(s);
+  const double support = c.model.support_radius;
+  ASSERT_EQ(c.model.probes.size(), 6u);
+  EXPECT_EQ(c.model.probes[0].position, (Vec3d{0.5, 0.2, 0.3}));
+  // Along the normals of the side walls (y), the floor (z) and the end wall (x) only.
+  EXPECT_EQ(c.model.probes[1].position, (Vec3d{0.5, support, 0.3}));
+  EXPECT_EQ(c.model.probes[2].position, (Vec3d{0.5, 0.4 - support, 0.3}));
+  EXPECT_EQ(c.model.probes[3].position, (Vec3d{0.5, 0.2, support}));
+  EXPECT_EQ(c.model.probes[4].position, (Vec3d{support, 0.2, 0.3}));
+  // Off the beach along its normal (in x-z), to a support from the plane; y kept.
+  const Vec3d b = c.model.probes[5].position;
+  EXPECT_NEAR((b[2] - 0.25 * (b[0] - 1.0)) / std::sqrt(1 + 0.0625), support, 1e-12);
+  EXPECT_LT(b[0], 1.6);
+  EXPECT_EQ(b[1], 0.2);
+  // One warning per moved probe, naming it and the wall, with 3D positions.
+  std::size_t moved = 0;
+  for (const std::string& w : c.model.warnings) {
+    if (w.find("probe '") == std::string::npos) continue;
+    ++moved;
+    EXPECT_EQ(w.find("'mid'"), std::string::npos) << w;
+    EXPECT_NE(w.find("kernel support"), std::string::npos) << w;
+    if (w.find("'front'") != std::string::npos) {
+      EXPECT_NE(w.find("moved from [0.5, 0.01, 0.3] to [0.5, 0.13, 0.3]"), std::string::npos) << w;
+      EXPECT_NE(w.find("the wall at y = 0"), std::string::npos) << w;
+    }
+    if (w.find("'back'") != std::string::npos) {
+      EXPECT_NE(w.find("the wall at y = 0.4"), std::string::npos) << w;
+    }
+  }
+  EXPECT_EQ(moved, 5u);
 }
 
 TEST(Probes, MovedOffAPaddleAtItsFurthestStroke) {
