@@ -21,7 +21,7 @@ GaugesCsvWriter::GaugesCsvWriter(const std::filesystem::path& out_dir, const Mod
   }
   out_.open(path_, std::ios::trunc);
   if (!out_) throw std::runtime_error("cannot write " + path_.string());
-  out_ << "time,gauge,x,elevation\n";
+  out_ << (model_.dimension == 3 ? "time,gauge,x,y,elevation\n" : "time,gauge,x,elevation\n");
   out_.precision(9);
   out_.flush();
 }
@@ -29,7 +29,7 @@ GaugesCsvWriter::GaugesCsvWriter(const std::filesystem::path& out_dir, const Mod
 std::vector<double> gauge_surface_heights(const Model& model, const Snapshot& frame) {
   const InterpolationOptions options{model.kernel, model.smoothing_length, model.particle_mass};
   std::vector<double> h;
-  for (const GaugeSpec& g : model.gauges) h.push_back(surface_height(frame, g.x, options, model.spacing));
+  for (const GaugeSpec& g : model.gauges) h.push_back(surface_height_xy(frame, g.x, g.y, options, model.spacing));
   return h;
 }
 
@@ -41,7 +41,9 @@ void GaugesCsvWriter::write(const Snapshot& frame) {
   if (reference_.empty()) reference_ = h;
   for (std::size_t k = 0; k < model_.gauges.size(); ++k) {
     const GaugeSpec& g = model_.gauges[k];
-    out_ << frame.time << ',' << g.name << ',' << g.x << ',' << h[k] - reference_[k] << '\n';
+    out_ << frame.time << ',' << g.name << ',' << g.x << ',';
+    if (model_.dimension == 3) out_ << g.y << ',';
+    out_ << h[k] - reference_[k] << '\n';
   }
   out_.flush();
   if (!out_) throw std::runtime_error("cannot write " + path_.string());

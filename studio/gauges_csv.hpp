@@ -1,5 +1,5 @@
-// gauges.csv (design.md): time,gauge,x,elevation, one row per gauge per
-// output frame; elevation of the free surface above the still-water level
+// gauges.csv (design.md): time,gauge,x,elevation (3D: time,gauge,x,y,elevation),
+// one row per gauge per output frame; elevation of the free surface above the still-water level
 // (the gauge's own reading at t = 0), m, by the kernel-sum gauge of
 // measure/wave_gauge.hpp.
 // Flushed after every frame. Not written when the case has no gauges.

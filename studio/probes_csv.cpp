@@ -16,7 +16,7 @@ ProbesCsvWriter::ProbesCsvWriter(const std::filesystem::path& out_dir, const Mod
     out_.open(path_, std::ios::app);
   } else {
     out_.open(path_, std::ios::trunc);
-    if (out_) out_ << "time,probe,x,y,pressure\n";
+    if (out_) out_ << (model_.dimension == 3 ? "time,probe,x,y,z,pressure\n" : "time,probe,x,y,pressure\n");
   }
   if (!out_) throw std::runtime_error("cannot write " + path_.string());
   out_.precision(9);
@@ -25,9 +25,10 @@ ProbesCsvWriter::ProbesCsvWriter(const std::filesystem::path& out_dir, const Mod
 
 std::vector<double> probe_pressures(const Model& model, const Snapshot& frame) {
   const InterpolationOptions options{model.kernel, model.smoothing_length, model.particle_mass};
-  std::vector<std::array<double, 2>> points;
-  for (const ProbeSpec& p : model.probes) points.push_back({p.position[0], p.position[1]});
-  return interpolate_pressure(frame, points, options);
+  // (x, y, z): z is 0 in 2D and ignored for a 2D frame
+  std::vector<std::array<double, 3>> points;
+  for (const ProbeSpec& p : model.probes) points.push_back(p.position);
+  return interpolate_pressure_xyz(frame, points, options);
 }
 
 void ProbesCsvWriter::write(const Snapshot& frame) {
@@ -35,6 +36,7 @@ void ProbesCsvWriter::write(const Snapshot& frame) {
   for (std::size_t k = 0; k < model_.probes.size(); ++k) {
     const ProbeSpec& p = model_.probes[k];
     out_ << frame.time << ',' << p.name << ',' << p.position[0] << ',' << p.position[1] << ',';
+    if (model_.dimension == 3) out_ << p.position[2] << ',';
     if (std::isnan(pressure[k])) out_ << "nan";
     else out_ << pressure[k];
     out_ << '\n';

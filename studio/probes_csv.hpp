@@ -1,7 +1,7 @@
-// probes.csv (design.md): time,probe,x,y,pressure, one row per probe per
-// output frame; pressure (Pa) at the probe by the kernel-sum (Shepard)
+// probes.csv (design.md): time,probe,x,y,pressure (3D: time,probe,x,y,z,pressure),
+// one row per probe per output frame; pressure (Pa) at the probe by the kernel-sum (Shepard)
 // corrected interpolation of measure/interpolation.hpp, "nan" where no water
-// is within a kernel support (the probe is in the air). x, y: where the probe
+// is within a kernel support (the probe is in the air). x, y (, z): where the probe
 // is measured, after compile() moved it off a wall (model.probes).
 // Flushed after every frame. Not written when the case has no probes.
 #pragma once

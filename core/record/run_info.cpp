@@ -95,8 +95,10 @@ RunInfo make_run_info(const Model& model, const Snapshot& first, std::string cas
   }
   for (const MooringModel& l : model.moorings)
     info.moorings.push_back({model.bodies.at(l.body).name, l.anchor, l.attachment});
-  for (const GaugeSpec& g : model.gauges) info.gauges.push_back({g.name, g.x, 0.0, 0.0});
-  for (const ProbeSpec& p : model.probes) info.probes.push_back({p.name, p.position[0], p.position[1], 0.0});
+  // Gauges at x (3D: (x, y)), probes at (x, y) (3D: (x, y, z)); 0 where the dimension has none
+  for (const GaugeSpec& g : model.gauges) info.gauges.push_back({g.name, g.x, three_d ? g.y : 0.0, 0.0});
+  for (const ProbeSpec& p : model.probes)
+    info.probes.push_back({p.name, p.position[0], p.position[1], three_d ? p.position[2] : 0.0});
   return info;
 }
 

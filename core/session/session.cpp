@@ -359,9 +359,9 @@ struct Session::Impl {
   std::vector<double> probe_pressures(const Snapshot& snap) const {
     const Model& m = sim->model;
     if (m.probes.empty()) return {};
-    std::vector<std::array<double, 2>> points;
-    for (const ProbeSpec& p : m.probes) points.push_back(xy(p.position));
-    return interpolate_pressure(snap, points, {m.kernel, m.smoothing_length, m.particle_mass});
+    std::vector<std::array<double, 3>> points;  // z: 0 and ignored in 2D
+    for (const ProbeSpec& p : m.probes) points.push_back(p.position);
+    return interpolate_pressure_xyz(snap, points, {m.kernel, m.smoothing_length, m.particle_mass});
   }
 
   // Free-surface height at each gauge (measure/wave_gauge.hpp), m
@@ -369,7 +369,7 @@ struct Session::Impl {
     const Model& m = sim->model;
     const InterpolationOptions interpolation{m.kernel, m.smoothing_length, m.particle_mass};
     std::vector<double> h;
-    for (const GaugeSpec& g : m.gauges) h.push_back(surface_height(snap, g.x, interpolation, m.spacing));
+    for (const GaugeSpec& g : m.gauges) h.push_back(surface_height_xy(snap, g.x, g.y, interpolation, m.spacing));
     return h;
   }
 

@@ -66,3 +66,29 @@ TEST(RunInfo3d, TwoDimensionalInformationIsAsBefore) {
   EXPECT_DOUBLE_EQ(i.view_max[1], 1.0 + 0.05 + 0.2);
   EXPECT_EQ(i.view_max[2], 0.0);
 }
+
+// Series sites: a 3D gauge at (x, y), a 3D probe at (x, y, z); in 2D the
+// gauge has x only and the probe (x, y), the rest 0.
+TEST(RunInfo3d, GaugeAndProbeSitesCarryYAndZ) {
+  Model m3 = model_of(3);
+  m3.gauges = {GaugeSpec{"g1", 0.5, "", 0.25}};
+  m3.probes = {ProbeSpec{"p1", {0.5, 0.25, 0.125}, ""}};
+  const RunInfo i3 = make_run_info(m3, first_of(3), "text", "test");
+  ASSERT_EQ(i3.gauges.size(), 1u);
+  EXPECT_EQ(i3.gauges[0].name, "g1");
+  EXPECT_EQ(i3.gauges[0].x, 0.5);
+  EXPECT_EQ(i3.gauges[0].y, 0.25);
+  ASSERT_EQ(i3.probes.size(), 1u);
+  EXPECT_EQ(i3.probes[0].x, 0.5);
+  EXPECT_EQ(i3.probes[0].y, 0.25);
+  EXPECT_EQ(i3.probes[0].z, 0.125);
+
+  Model m2 = model_of(2);
+  m2.gauges = {GaugeSpec{"g1", 0.5, ""}};
+  m2.probes = {ProbeSpec{"p1", {0.5, 0.25, 0.0}, ""}};
+  const RunInfo i2 = make_run_info(m2, first_of(2), "text", "test");
+  EXPECT_EQ(i2.gauges[0].x, 0.5);
+  EXPECT_EQ(i2.gauges[0].y, 0.0);
+  EXPECT_EQ(i2.probes[0].y, 0.25);
+  EXPECT_EQ(i2.probes[0].z, 0.0);
+}
