@@ -6,9 +6,9 @@ flotsam_add_test(test_studio_output
   SOURCES test_summary_json.cpp test_progress.cpp test_frame_writer_csv.cpp test_bodies_csv.cpp
   LIBS flotsam_cli_output)
 
-# probes.csv from a compiled scene
+# probes.csv and gauges.csv from a compiled scene (2D and 3D)
 flotsam_add_test(test_studio_probes
-  SOURCES test_probes_csv.cpp
+  SOURCES test_probes_csv.cpp test_gauges_probes_csv_3d.cpp
   LIBS flotsam_cli)
 
 # The flotsam binary end to end (needs the sim and the case loader)
@@ -21,7 +21,8 @@ add_dependencies(test_studio_cli flotsam)
 # run.h5, flotsam info and flotsam render end to end (record and render built)
 if(FLOTSAM_BUILD_RECORD AND FLOTSAM_BUILD_RENDER)
   flotsam_add_test(test_studio_record
-    SOURCES test_cli_record.cpp test_cli_record_3d.cpp test_cli_interrupt.cpp test_cli_restart.cpp
+    SOURCES test_cli_record.cpp test_cli_record_3d.cpp test_cli_waves_3d.cpp test_cli_interrupt.cpp
+      test_cli_restart.cpp
     LIBS flotsam_cli)
   target_compile_definitions(test_studio_record PRIVATE FLOTSAM_EXE="$<TARGET_FILE:flotsam>")
   add_dependencies(test_studio_record flotsam)
