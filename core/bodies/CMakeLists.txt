@@ -6,6 +6,7 @@ add_library(flotsam_mesh STATIC
   stl_mesh.cpp
   mesh_mass_properties.cpp
   mesh_query.cpp
+  lattice_shell.cpp
   mesh_particles.cpp
 )
 target_include_directories(flotsam_mesh PUBLIC ${PROJECT_SOURCE_DIR}/core)
@@ -13,6 +14,7 @@ target_link_libraries(flotsam_mesh PUBLIC OpenMP::OpenMP_CXX PRIVATE flotsam_war
 
 add_library(flotsam_bodies STATIC
   body_shape.cpp
+  body_shape_3d.cpp
   body_motion.cpp
   prescribed_motion.cpp
   orientation_3d.cpp
