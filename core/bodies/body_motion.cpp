@@ -61,9 +61,17 @@ void mooring_load(const MooringModel& line, const BodyState& body, Vec2d& force,
   torque = arm[0] * force[1] - arm[1] * force[0];
 }
 
+ContactSpring contact_spring(double body_mass, std::size_t particles, const BodyConstants& k) {
+  const double share = body_mass / static_cast<double>(particles);
+  const double stiffness = static_cast<double>(k.contact_stiffness) *
+                           std::max(1.0, share / static_cast<double>(k.particle_mass));
+  return {stiffness, 0.6 * std::sqrt(stiffness * share)};
+}
+
 void gather_body_loads(const std::vector<BodyModel>& models, const std::vector<MooringModel>& moorings,
                        const BodyConstants& k, const ParticleArrays& p, const FluidRates& rates,
                        const NeighbourGrid& grid, bool contact, std::vector<BodyState>& bodies) {
+  if (k.dimension == 3) return gather_body_loads_3d(models, k, p, rates, grid, contact, bodies);
   for (BodyState& b : bodies) {
     b.fluid_force = b.mooring_force = b.contact_force = {0.0, 0.0};
     b.fluid_torque = b.mooring_torque = b.contact_torque = 0.0;
@@ -97,10 +105,8 @@ void gather_body_loads(const std::vector<BodyModel>& models, const std::vector<M
     // how far a body arriving at a given speed presses in, does not grow with
     // the body's density (a density-5000 cylinder pressed the last water
     // layer through the floor with B alone).
-    const double share = m.mass / static_cast<double>(m.offsets.size());
-    const double stiffness = static_cast<double>(k.contact_stiffness) *
-                             std::max(1.0, share / static_cast<double>(k.particle_mass));
-    const double damping = 0.6 * std::sqrt(stiffness * share);
+    const ContactSpring spring = contact_spring(m.mass, m.offsets.size(), k);
+    const double stiffness = spring.stiffness, damping = spring.damping;
     double cx = 0, cy = 0;
     for_each_neighbour_run(grid, grid.cell_of[i], [&](std::uint32_t s, std::uint32_t e, Real sx, Real sy) {
       for (std::uint32_t j = s; j < e; ++j) {
@@ -174,6 +180,7 @@ void paddle_state(const BodyModel& paddle, const PaddleDrive& drive, double t, B
 
 void body_predictor(const std::vector<BodyModel>& models, const BodyConstants& k, double time, double dt,
                     const std::vector<PaddleDrive>& paddles, std::vector<BodyState>& bodies) {
+  if (k.dimension == 3) return body_predictor_3d(models, k, dt, bodies);
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     BodyState& b = bodies[i];
     b.start_position = b.position;
@@ -197,6 +204,7 @@ void body_predictor(const std::vector<BodyModel>& models, const BodyConstants& k
 
 void body_corrector(const std::vector<BodyModel>& models, const BodyConstants& k, double time, double dt,
                     const std::vector<PaddleDrive>& paddles, std::vector<BodyState>& bodies) {
+  if (k.dimension == 3) return body_corrector_3d(models, k, dt, bodies);
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     BodyState& b = bodies[i];
     if (models[i].motion == MotionType::fixed) continue;
@@ -216,6 +224,7 @@ void body_corrector(const std::vector<BodyModel>& models, const BodyConstants& k
 
 void body_explicit_step(const std::vector<BodyModel>& models, const BodyConstants& k, double time, double dt,
                         const std::vector<PaddleDrive>& paddles, std::vector<BodyState>& bodies) {
+  if (k.dimension == 3) return body_explicit_step_3d(models, k, dt, bodies);
   // The corrector from the current state: v += dt a, x += dt (v_old + v_new) / 2.
   for (BodyState& b : bodies) {
     b.start_position = b.position;
@@ -229,6 +238,7 @@ void body_explicit_step(const std::vector<BodyModel>& models, const BodyConstant
 void place_body_particles(const std::vector<BodyModel>& models, const std::vector<BodyState>& bodies,
                           ParticleArrays& p) {
   if (models.empty()) return;
+  if (p.dimension == 3) return place_body_particles_3d(models, bodies, p);
   const std::size_t n = p.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {

@@ -19,7 +19,16 @@ struct BodyConstants {
   Real spacing = 0;                // dx, m
   Real contact_stiffness = 0;      // N/m per metre per particle pair
   std::array<double, 2> gravity{0.0, -9.81};  // m/s^2
+  int dimension = 2;               // 3: the bodies move by their 3D parts (body_motion_3d.cpp)
+  std::array<double, 3> gravity_3d{0.0, 0.0, -9.81};  // m/s^2 (3D)
 };
+
+// The contact spring of one particle of a body of `body_mass` made of
+// `particles` particles (gather_body_loads says why so): N/m per metre (2D) or N/m (3D), and N s/m.
+struct ContactSpring {
+  double stiffness = 0.0, damping = 0.0;
+};
+ContactSpring contact_spring(double body_mass, std::size_t particles, const BodyConstants& k);
 
 // Fluid force and torque on every body from the particles' accelerations,
 // mooring forces, and contact with walls and other bodies (a penalty spring
@@ -76,6 +85,31 @@ struct RigidAcceleration {
 RigidAcceleration body_acceleration(const BodyModel& model, const BodyConstants& k,
                                     const std::vector<PaddleDrive>& paddles, const BodyState& state, double t);
 
+
+// 3D runs (BodyConstants::dimension 3; the functions above call these): the
+// same stage on BodyModel::three_d and BodyState::three_d, the motion by
+// rigid_motion_3d. Free bodies move in their dofs, fixed ones not at all,
+// prescribed ones (constant velocity only in 3D) at their velocity and
+// angular velocity: X = X0 + V t, q = exp(omega t) q0.
+void gather_body_loads_3d(const std::vector<BodyModel>& models, const BodyConstants& k, const ParticleArrays& particles,
+                          const FluidRates& rates, const NeighbourGrid& grid, bool contact,
+                          std::vector<BodyState>& bodies);
+void body_predictor_3d(const std::vector<BodyModel>& models, const BodyConstants& k, double dt,
+                       std::vector<BodyState>& bodies);
+void body_corrector_3d(const std::vector<BodyModel>& models, const BodyConstants& k, double dt,
+                       std::vector<BodyState>& bodies);
+void body_explicit_step_3d(const std::vector<BodyModel>& models, const BodyConstants& k, double dt,
+                           std::vector<BodyState>& bodies);
+// x = X + q r_b q*, v = V + omega x (x - X).
+void place_body_particles_3d(const std::vector<BodyModel>& models, const std::vector<BodyState>& bodies,
+                             ParticleArrays& particles);
+// A 3D body's rigid acceleration (as body_acceleration): 0 for fixed bodies,
+// omega alone for prescribed ones, the equations of motion for free ones.
+RigidAcceleration3D body_acceleration_3d(const BodyModel& model, const BodyConstants& k, const BodyState& state);
+// Conversions between a BodyState3D and rigid_motion_3d's state.
+RigidState3D rigid_state(const BodyState3D& b);
+RigidState3D rigid_start_state(const BodyState3D& b);
+void set_rigid_state(const RigidState3D& r, BodyState3D& b);
 
 // Index of the body that owns particle id `id` (ids are contiguous per body).
 std::size_t body_of_particle(const std::vector<BodyModel>& models, std::uint32_t id);

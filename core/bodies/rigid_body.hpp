@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "bodies/body_shape.hpp"
+#include "bodies/body_shape_3d.hpp"
+#include "bodies/rigid_motion_3d.hpp"
 #include "bodies/prescribed_motion.hpp"
 #include "scene/scene.hpp"
 #include "waves/paddle_drive.hpp"
@@ -37,6 +39,16 @@ struct PaddleMotion {
   std::size_t drive = 0;          // its PaddleDrive: State::paddles[drive]
 };
 
+// The 3D parts of a body (3D runs; empty in 2D): docs/bodies.md "3D bodies".
+// The body frame is the shape's (origin at the case's `position`); the rigid
+// body's inertia is about the centre of mass in its axes.
+struct BodyModel3D {
+  BodyShape3D shape;                // body frame
+  RigidBody3D rigid;                // mass (kg), inertia tensor (kg m^2), free dofs
+  Vec3d centre_of_mass{0.0, 0.0, 0.0};  // body frame, m
+  std::vector<Vec3d> offsets;       // [count] particle positions from the centre of mass, body frame, m
+};
+
 struct BodyModel {
   std::string name;
   BodyShape shape;                  // body frame (origin at the case's `position`)
@@ -48,7 +60,8 @@ struct BodyModel {
   std::optional<PaddleMotion> paddle;    // set for [[paddle]] bodies
   std::optional<PrescribedMotion> law;   // prescribed sinusoid or table (constant velocity: none)
   std::uint32_t first_id = 0;       // its particles have ids [first_id, first_id + offsets.size())
-  std::vector<Vec2d> offsets;       // [count] particle positions from the centre of mass, body frame, m
+  std::vector<Vec2d> offsets;       // [count] particle positions from the centre of mass, body frame, m (2D)
+  BodyModel3D three_d;              // 3D runs: shape, mechanics, particles (`mass` is then in kg)
 };
 
 // Two-phase linear spring (design.md [[mooring]]): no force until the line is
@@ -61,6 +74,24 @@ struct MooringModel {
   double slack = 0.0;               // m
   double stiffness = 0.0;           // N/m per metre of width
   double damping = 0.0;             // N s/m per metre of width
+};
+
+// The motion of a 3D body (3D runs; zero in 2D), as plain doubles (the
+// checkpoint writes them: record/checkpoint.hpp). World frame, z up; the
+// orientation a unit quaternion body -> world (w, x, y, z); loads whole-body
+// (N, N m), torques about the centre of mass.
+struct BodyState3D {
+  Vec3d position{0.0, 0.0, 0.0};          // centre of mass, m
+  std::array<double, 4> orientation{1.0, 0.0, 0.0, 0.0};  // qw, qx, qy, qz
+  Vec3d velocity{0.0, 0.0, 0.0};          // of the centre of mass, m/s
+  Vec3d angular_velocity{0.0, 0.0, 0.0};  // rad/s
+  Vec3d fluid_force{0.0, 0.0, 0.0}, fluid_torque{0.0, 0.0, 0.0};
+  Vec3d mooring_force{0.0, 0.0, 0.0}, mooring_torque{0.0, 0.0, 0.0};  // 0: no moorings in 3D yet
+  Vec3d contact_force{0.0, 0.0, 0.0}, contact_torque{0.0, 0.0, 0.0};
+  // Start of the step (symplectic scheme).
+  Vec3d start_position{0.0, 0.0, 0.0};
+  std::array<double, 4> start_orientation{1.0, 0.0, 0.0, 0.0};
+  Vec3d start_velocity{0.0, 0.0, 0.0}, start_angular_velocity{0.0, 0.0, 0.0};
 };
 
 struct BodyState {
@@ -78,6 +109,7 @@ struct BodyState {
   // Start of the step (symplectic scheme).
   Vec2d start_position{0.0, 0.0}, start_velocity{0.0, 0.0};
   double start_angle = 0.0, start_angular_velocity = 0.0;
+  BodyState3D three_d;              // 3D runs
 };
 
 }  // namespace flotsam

@@ -20,11 +20,12 @@
 namespace flotsam::record {
 
 // Fields of each struct as this file knows them (written + scratch).
-inline constexpr std::size_t kStateFields = 15;           // particles rates bodies paddles memory time dt step removed | grid order scratch_real scratch_kind scratch_id body_acceleration
+inline constexpr std::size_t kStateFields = 16;           // particles rates bodies paddles memory time dt step removed | grid order scratch_real scratch_kind scratch_id body_acceleration body_acceleration_3d
 inline constexpr std::size_t kParticleArraysFields = 11;  // dimension (from the scene) x y z vx vy vz density pressure kind id
 inline constexpr std::size_t kIntegratorMemoryFields = 7; // x y z vx vy vz density
 inline constexpr std::size_t kFluidRatesFields = 21;      // ax ay az density_rate txx txy tyy txz tyz tzz shift_x shift_y shift_z max_acceleration max_viscous_rate | pressure_term volume fluid_weight blocks sps_over_density pair_copies
-inline constexpr std::size_t kBodyStateFields = 14;       // every one (21 doubles)
+inline constexpr std::size_t kBodyStateFields = 15;       // every one (21 doubles in body_values, three_d)
+inline constexpr std::size_t kBodyState3DFields = 14;     // every one (44 doubles in body_values_3d)
 inline constexpr std::size_t kPaddleDriveFields = 12;     // every one (12 doubles)
 
 // Each per-particle array of doubles the checkpoint holds, with its dataset
@@ -89,6 +90,42 @@ auto body_values(B& b) {
       &b.mooring_force[1], &b.mooring_torque,   &b.contact_force[0], &b.contact_force[1], &b.contact_torque,
       &b.start_position[0], &b.start_position[1], &b.start_velocity[0], &b.start_velocity[1], &b.start_angle,
       &b.start_angular_velocity};
+}
+
+// A 3D body's state (BodyState::three_d) as doubles, in the order of
+// kBodyValueNames3d: in its own dataset "bodies_3d", written only for 3D runs
+// (a 2D checkpoint is laid out as before 3D existed).
+inline constexpr std::size_t kBodyValues3d = 44;
+inline constexpr std::string_view kBodyValueNames3d =
+    "x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,fluid_fx,fluid_fy,fluid_fz,fluid_tx,fluid_ty,fluid_tz,"
+    "mooring_fx,mooring_fy,mooring_fz,mooring_tx,mooring_ty,mooring_tz,contact_fx,contact_fy,contact_fz,"
+    "contact_tx,contact_ty,contact_tz,start_x,start_y,start_z,start_qw,start_qx,start_qy,start_qz,"
+    "start_vx,start_vy,start_vz,start_wx,start_wy,start_wz";
+template <class B>  // BodyState or const BodyState
+auto body_values_3d(B& body) {
+  auto& b = body.three_d;
+  using P = decltype(&b.position[0]);
+  std::array<P, kBodyValues3d> out{};
+  std::size_t k = 0;
+  // In the order of the names: position, orientation, velocities, loads, then the start of the step
+  const auto add = [&](auto& a) {
+    for (auto& x : a) out[k++] = &x;
+  };
+  add(b.position);
+  add(b.orientation);
+  add(b.velocity);
+  add(b.angular_velocity);
+  add(b.fluid_force);
+  add(b.fluid_torque);
+  add(b.mooring_force);
+  add(b.mooring_torque);
+  add(b.contact_force);
+  add(b.contact_torque);
+  add(b.start_position);
+  add(b.start_orientation);
+  add(b.start_velocity);
+  add(b.start_angular_velocity);
+  return out;
 }
 
 // A paddle's drive (its steered motion) as doubles, in the order of kPaddleValueNames.

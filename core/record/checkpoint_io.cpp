@@ -98,6 +98,11 @@ void create_checkpoint_slots(hid_t file, std::size_t particles, std::size_t bodi
     create_fixed(s, "bodies", H5T_NATIVE_DOUBLE, bodies * kBodyValues);
     const Handle b = h5::dataset_open(s, "bodies");
     h5::write_attr(b.get(), "columns", kBodyValueNames);
+    if (dimension == 3) {
+      create_fixed(s, "bodies_3d", H5T_NATIVE_DOUBLE, bodies * kBodyValues3d);
+      const Handle b3 = h5::dataset_open(s, "bodies_3d");
+      h5::write_attr(b3.get(), "columns", kBodyValueNames3d);
+    }
     create_fixed(s, "paddles", H5T_NATIVE_DOUBLE, paddles * kPaddleValues);
     const Handle d = h5::dataset_open(s, "paddles");
     h5::write_attr(d.get(), "columns", kPaddleValueNames);
@@ -145,6 +150,12 @@ void write_checkpoint(hid_t file, const State& state, std::size_t frames, const 
   for (const BodyState& b : state.bodies)
     for (const double* v : body_values(b)) bodies.push_back(*v);
   h5::write_prefix(s, "bodies", H5T_NATIVE_DOUBLE, bodies.data(), bodies.size());
+  if (p.dimension == 3) {
+    std::vector<double> bodies_3d;
+    for (const BodyState& b : state.bodies)
+      for (const double* v : body_values_3d(b)) bodies_3d.push_back(*v);
+    h5::write_prefix(s, "bodies_3d", H5T_NATIVE_DOUBLE, bodies_3d.data(), bodies_3d.size());
+  }
   if (h5::exists(s, "paddles")) {  // (a run continued in a file of an older flotsam has no slot for them)
     std::vector<double> paddles;
     for (const PaddleDrive& d : state.paddles)
@@ -227,6 +238,16 @@ std::optional<Checkpoint> read_checkpoint(hid_t file) {
   for (std::size_t b = 0; b < body_count; ++b) {
     std::size_t j = b * kBodyValues;
     for (double* v : body_values(st.bodies[b])) *v = bodies[j++];
+  }
+  if (st.particles.dimension == 3) {
+    if (!h5::exists(s, "bodies_3d") || fixed_rows(s, "bodies_3d", sizeof(double), file_size) != body_rows / kBodyValues * kBodyValues3d)
+      throw RecordError("the 3D checkpoint's bodies_3d does not hold " + std::to_string(body_count) + " bodies (damaged file)");
+    std::vector<double> bodies_3d(body_count * kBodyValues3d);
+    h5::read_prefix(s, "bodies_3d", H5T_NATIVE_DOUBLE, bodies_3d.data(), bodies_3d.size());
+    for (std::size_t b = 0; b < body_count; ++b) {
+      std::size_t j = b * kBodyValues3d;
+      for (double* v : body_values_3d(st.bodies[b])) *v = bodies_3d[j++];
+    }
   }
   // Paddle drives (none in the files of an older flotsam: restore keeps the compiled ones)
   if (h5::has_attr(root.get(), "paddles")) {

@@ -5,6 +5,7 @@ add_library(flotsam_sim STATIC
   initial_fields.cpp
   compile.cpp
   compile_bodies.cpp
+  compile_bodies_3d.cpp
   compile_waves.cpp
   step.cpp
   divergence.cpp

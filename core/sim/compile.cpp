@@ -39,10 +39,10 @@ double expected_max_speed(const Scene& scene, const ParticleArrays& p, double ro
 // What a 3D scene cannot have yet: a CompileError naming it.
 void check_3d_support(const Scene& scene) {
   const auto unsupported = [](const std::string& what) {
-    throw CompileError(what + " are not simulated in 3D yet (3D cases have water, walls and periodic directions; "
-                              "bodies, paddles and measurements in 3D follow)");
+    throw CompileError(what + " are not simulated in 3D yet (3D cases have water, walls, periodic directions "
+                              "and free, fixed or constant-velocity bodies; paddles, moorings and measurements "
+                              "in 3D follow)");
   };
-  if (!scene.bodies.empty()) unsupported("bodies ([[body]])");
   if (!scene.moorings.empty()) unsupported("moorings ([[mooring]])");
   if (!scene.paddles.empty()) unsupported("paddles ([[paddle]])");
   if (scene.beach) unsupported("beaches ([beach])");
@@ -127,6 +127,8 @@ Compiled compile(const Scene& scene) {
   // Rigid bodies: contact springs as stiff as the water (K = B, Pa = N/m per m per pair).
   m.body_constants = BodyConstants{static_cast<Real>(m.particle_mass), static_cast<Real>(m.spacing),
                                    static_cast<Real>(m.eos_stiffness), {m.gravity[0], m.gravity[1]}};
+  m.body_constants.dimension = dim;
+  m.body_constants.gravity_3d = m.gravity;
   m.body_contact = !m.bodies.empty();
 
   // Divergence bounds: density within 30% of rest (as DualSPHysics' RhopOut), speed below c0.
@@ -165,7 +167,7 @@ Compiled compile(const Scene& scene) {
       if (s.particles.kind[i] == ParticleKind::fluid) top = std::max(top, static_cast<double>(height[i]));
     }
     m.still_water_surface = top + 0.5 * lattice.row;
-    impact_start_warnings(scene, m.still_water_surface, m.warnings);
+    if (dim == 2) impact_start_warnings(scene, m.still_water_surface, m.warnings);  // 2D outlines
   }
   if (scene.initial_flow.type == InitialFlowType::taylor_green) set_taylor_green(scene, eos, s.particles);
   if (scene.initial_flow.type == InitialFlowType::progressive_wave) {

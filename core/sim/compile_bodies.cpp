@@ -22,7 +22,8 @@ std::string where(const BodySpec& b) {
   return (b.source_location.empty() ? std::string() : b.source_location + ": ") + "body '" + b.name + "': ";
 }
 
-// An error about body b, located at its [[body]] table when it came from a file
+}  // namespace
+
 CompileError body_error(const BodySpec& b, const std::string& what) {
   return CompileError(where(b) + what, !b.source_location.empty());
 }
@@ -32,6 +33,8 @@ std::string number(double v) {
   std::snprintf(buf, sizeof buf, "%g", v);
   return buf;
 }
+
+namespace {
 
 // A world point in a body's frame (origin at its case position, angle 0).
 Vec2d to_body_frame(const BodySpec& b, Vec2d world) {
@@ -189,6 +192,7 @@ PaddleMotion paddle_motion(const PaddleSpec& p, double depth, Vec2d rest_positio
 
 void compile_bodies(const Scene& scene, int layers, Model& m, State& s) {
   if (scene.bodies.empty() && scene.paddles.empty()) return;
+  if (scene.dimension() == 3) return compile_bodies_3d(scene, layers, m, s);
   const double dx = m.spacing;
   std::vector<BodySpec> specs = scene.bodies;
   for (std::size_t i = 0; i < scene.paddles.size(); ++i) {

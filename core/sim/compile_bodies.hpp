@@ -7,6 +7,7 @@
 
 #include "scene/scene.hpp"
 #include "sim/model.hpp"
+#include "sim/simulation.hpp"
 #include "sim/state.hpp"
 #include "waves/paddle_drive.hpp"
 
@@ -20,6 +21,18 @@ namespace flotsam {
 // Paddles come after the bodies in m.bodies, each with its drive in
 // s.paddles (as compiled: never steered).
 void compile_bodies(const Scene& scene, int layers, Model& m, State& s);
+
+// The same for a 3D scene (compile_bodies_3d.cpp; compile_bodies calls it):
+// BodyModel::three_d and BodyState::three_d, the body particles on a cubic
+// lattice in `layers` shells (body_shape_3d.hpp). Free, fixed and
+// prescribed bodies at constant velocity; other prescribed laws, paddles
+// and moorings are a CompileError in 3D.
+void compile_bodies_3d(const Scene& scene, int layers, Model& m, State& s);
+
+// An error about body b, located at its [[body]] table when it came from a file.
+CompileError body_error(const BodySpec& b, const std::string& what);
+// v as printf's %g.
+std::string number(double v);
 
 // The warnings of a paddle making waves of height H with `setting` in water
 // of depth h (Miche's breaking limit, shallow water, Madsen's range), each

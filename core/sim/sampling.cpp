@@ -134,4 +134,17 @@ void remove_water(ParticleArrays& p, const std::function<bool(double x, double y
   p.resize(kept);
 }
 
+void remove_water_3d(ParticleArrays& p, const std::function<bool(double x, double y, double z)>& remove) {
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] == ParticleKind::fluid && remove(p.x[i], p.y[i], p.z[i])) continue;
+    p.x[kept] = p.x[i]; p.y[kept] = p.y[i]; p.z[kept] = p.z[i];
+    p.vx[kept] = p.vx[i]; p.vy[kept] = p.vy[i]; p.vz[kept] = p.vz[i];
+    p.density[kept] = p.density[i]; p.pressure[kept] = p.pressure[i]; p.kind[kept] = p.kind[i];
+    p.id[kept] = static_cast<std::uint32_t>(kept);
+    ++kept;
+  }
+  p.resize(kept);
+}
+
 }  // namespace flotsam

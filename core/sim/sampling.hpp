@@ -54,5 +54,7 @@ ParticleArrays sample_tank(const Scene& scene, const WaterLattice& lattice, int 
 // the beach stands), keeping the others in order with ids renumbered 0..n-1.
 // 2D particle sets.
 void remove_water(ParticleArrays& p, const std::function<bool(double x, double y)>& remove);
+// The same for 3D particle sets, remove(x, y, z).
+void remove_water_3d(ParticleArrays& p, const std::function<bool(double x, double y, double z)>& remove);
 
 }  // namespace flotsam

@@ -1,10 +1,49 @@
 #include <algorithm>
 #include <numeric>
 
+#include "bodies/orientation_3d.hpp"
 #include "sim/simulation.hpp"
 #include "sph/tait_eos.hpp"
 
 namespace flotsam {
+
+namespace {
+
+// A 3D body's frame: position, orientation (quaternion and angles), velocities, loads.
+BodyFrame body_frame_3d(const std::string& name, const BodyState3D& b) {
+  BodyFrame f;
+  f.name = name;
+  f.x = b.position[0];
+  f.y = b.position[1];
+  f.z = b.position[2];
+  f.qw = b.orientation[0];
+  f.qx = b.orientation[1];
+  f.qy = b.orientation[2];
+  f.qz = b.orientation[3];
+  const RollPitchYaw angles =
+      roll_pitch_yaw_from_quaternion(Eigen::Quaterniond(f.qw, f.qx, f.qy, f.qz).normalized());
+  f.roll = angles.roll;
+  f.pitch = angles.pitch;
+  f.yaw = angles.yaw;
+  f.vx = b.velocity[0];
+  f.vy = b.velocity[1];
+  f.vz = b.velocity[2];
+  f.wx = b.angular_velocity[0];
+  f.wy = b.angular_velocity[1];
+  f.wz = b.angular_velocity[2];
+  f.fx = b.fluid_force[0];
+  f.fy = b.fluid_force[1];
+  f.fz = b.fluid_force[2];
+  f.tx = b.fluid_torque[0];
+  f.ty = b.fluid_torque[1];
+  f.tz = b.fluid_torque[2];
+  f.mooring_fx = b.mooring_force[0];
+  f.mooring_fy = b.mooring_force[1];
+  f.mooring_fz = b.mooring_force[2];
+  return f;
+}
+
+}  // namespace
 
 Snapshot make_snapshot(const Model& model, const State& s) {
   // Pressure from the current density (the stored one is from the last interaction).
@@ -48,6 +87,10 @@ Snapshot make_snapshot(const Model& model, const State& s) {
   // Bodies.
   for (std::size_t b = 0; b < model.bodies.size(); ++b) {
     const BodyState& st = s.bodies[b];
+    if (three_d) {
+      snap.bodies.push_back(body_frame_3d(model.bodies[b].name, st.three_d));
+      continue;
+    }
     snap.bodies.push_back({model.bodies[b].name, st.position[0], st.position[1], st.angle, st.velocity[0],
                            st.velocity[1], st.angular_velocity, st.fluid_force[0], st.fluid_force[1],
                            st.fluid_torque, st.mooring_force[0], st.mooring_force[1]});

@@ -18,6 +18,16 @@ struct BodyFrame {
   double fx = 0, fy = 0;        // the fluid's force on the body, N/m
   double torque = 0;            // the fluid's torque about the centre of mass, N
   double mooring_fx = 0, mooring_fy = 0;  // N/m
+  // 3D runs (design.md "3D" bodies.csv columns; x, y, vx, vy, fx, fy and
+  // mooring_fx, mooring_fy above are then the 3D ones' first two, in N; the
+  // 2D angle, omega and torque 0): z up, whole-body loads.
+  double z = 0, vz = 0;                   // m, m/s
+  double qw = 1, qx = 0, qy = 0, qz = 0;  // orientation, unit quaternion body -> world
+  double roll = 0, pitch = 0, yaw = 0;    // the same as z-y'-x'' angles, deg (orientation_3d.hpp)
+  double wx = 0, wy = 0, wz = 0;          // angular velocity, world frame, rad/s
+  double fz = 0;                          // N
+  double tx = 0, ty = 0, tz = 0;          // the fluid's torque about the centre of mass, world frame, N m
+  double mooring_fz = 0;                  // N (0: no moorings in 3D yet)
 };
 
 struct Snapshot {

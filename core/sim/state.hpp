@@ -34,6 +34,7 @@ struct State {
   std::vector<ParticleKind> scratch_kind;
   std::vector<std::uint32_t> scratch_id;
   std::vector<RigidAcceleration> body_acceleration;  // scratch [bodies]: at the boundary pressure's time
+  std::vector<RigidAcceleration3D> body_acceleration_3d;  // scratch [bodies]: the same in 3D runs
 };
 
 }  // namespace flotsam

@@ -51,7 +51,23 @@ void sort_particles(State& s) {
 void fluid_forces(const Model& m, State& s, double time) {
   update_pressure(m.fluid, s.particles);
   if (m.walls == WallModel::adami_2012) adami_2012_boundary_pressure(m.fluid, s.grid, ParticleKind::wall, s.particles);
-  if (kOptionalStages && !m.bodies.empty()) {
+  if (kOptionalStages && !m.bodies.empty() && m.dimension == 3) {
+    // 3D: each body's rigid acceleration once, then A + alpha x r + omega x (omega x r) per particle
+    s.body_acceleration_3d.resize(m.bodies.size());
+    for (std::size_t b = 0; b < m.bodies.size(); ++b)
+      s.body_acceleration_3d[b] = body_acceleration_3d(m.bodies[b], m.body_constants, s.bodies[b]);
+    const ParticleArrays& p = s.particles;
+    const auto wall_acceleration = [&](std::size_t i) -> std::array<Real, 3> {
+      const std::size_t b = body_of_particle(m.bodies, p.id[i]);
+      const BodyModel3D& body = m.bodies[b].three_d;
+      const std::array<double, 4>& q = s.bodies[b].three_d.orientation;
+      const Vec3d& off = body.offsets[p.id[i] - m.bodies[b].first_id];
+      const Eigen::Vector3d arm = Eigen::Quaterniond(q[0], q[1], q[2], q[3]) * Eigen::Vector3d(off[0], off[1], off[2]);
+      const Eigen::Vector3d a = s.body_acceleration_3d[b].at(arm);
+      return {static_cast<Real>(a[0]), static_cast<Real>(a[1]), static_cast<Real>(a[2])};
+    };
+    adami_2012_boundary_pressure(m.fluid, s.grid, ParticleKind::body, s.particles, wall_acceleration);
+  } else if (kOptionalStages && !m.bodies.empty()) {
     // Each body's acceleration once (a law's takes two evaluations of it), then per particle
     s.body_acceleration.resize(m.bodies.size());
     for (std::size_t b = 0; b < m.bodies.size(); ++b)

@@ -17,7 +17,7 @@ TEST(MemoryUse, ListsEveryFieldOfTheState) {
   // A failure here: a field was added to State or one of its parts. Count it
   // in core/sim/memory_use.cpp, then update the number (the checkpoint guard
   // in tests/record has the same list).
-  EXPECT_EQ(field_count<State>(), 15u);
+  EXPECT_EQ(field_count<State>(), 16u);
   EXPECT_EQ(field_count<ParticleArrays>(), 11u);
   EXPECT_EQ(field_count<IntegratorMemory>(), 7u);
   EXPECT_EQ(field_count<FluidRates>(), 21u);
