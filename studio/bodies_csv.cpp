@@ -6,8 +6,8 @@
 
 namespace flotsam::cli {
 
-BodiesCsvWriter::BodiesCsvWriter(const std::filesystem::path& out_dir, const ResumePoint* resume)
-    : path_(out_dir / "bodies.csv") {
+BodiesCsvWriter::BodiesCsvWriter(const std::filesystem::path& out_dir, const ResumePoint* resume, int dimension)
+    : path_(out_dir / "bodies.csv"), dimension_(dimension) {
   out_.precision(9);
   if (resume) {
     keep_first_lines(path_, 1 + resume->frames * resume->first.bodies.size());
@@ -18,12 +18,25 @@ BodiesCsvWriter::BodiesCsvWriter(const std::filesystem::path& out_dir, const Res
   }
   out_.open(path_, std::ios::trunc);
   if (!out_) throw std::runtime_error("cannot write " + path_.string());
-  out_ << "time,body,x,y,angle,vx,vy,omega,fx,fy,torque,mooring_fx,mooring_fy\n";
+  if (dimension_ == 3) {
+    out_ << "time,body,x,y,z,qw,qx,qy,qz,roll,pitch,yaw,vx,vy,vz,wx,wy,wz,fx,fy,fz,tx,ty,tz,"
+            "mooring_fx,mooring_fy,mooring_fz\n";
+  } else {
+    out_ << "time,body,x,y,angle,vx,vy,omega,fx,fy,torque,mooring_fx,mooring_fy\n";
+  }
   out_.flush();
 }
 
 void BodiesCsvWriter::write(const Snapshot& frame) {
   for (const BodyFrame& b : frame.bodies) {
+    if (dimension_ == 3) {
+      out_ << frame.time << ',' << b.name;
+      for (double v : {b.x, b.y, b.z, b.qw, b.qx, b.qy, b.qz, b.roll, b.pitch, b.yaw, b.vx, b.vy, b.vz, b.wx, b.wy,
+                       b.wz, b.fx, b.fy, b.fz, b.tx, b.ty, b.tz, b.mooring_fx, b.mooring_fy, b.mooring_fz})
+        out_ << ',' << v;
+      out_ << '\n';
+      continue;
+    }
     out_ << frame.time << ',' << b.name << ',' << b.x << ',' << b.y << ',' << b.angle << ',' << b.vx << ','
          << b.vy << ',' << b.omega << ',' << b.fx << ',' << b.fy << ',' << b.torque << ',' << b.mooring_fx << ','
          << b.mooring_fy << '\n';

@@ -1,5 +1,8 @@
 // bodies.csv (design.md): one row per body per output frame,
 //   time,body,x,y,angle,vx,vy,omega,fx,fy,torque,mooring_fx,mooring_fy
+// in 2D (per metre of width), and in 3D (design.md "3D"; whole-body loads, N
+// and N m; roll, pitch, yaw in degrees, orientation_3d.hpp)
+//   time,body,x,y,z,qw,qx,qy,qz,roll,pitch,yaw,vx,vy,vz,wx,wy,wz,fx,fy,fz,tx,ty,tz,mooring_fx,mooring_fy,mooring_fz
 // flushed after every frame. Not written when the case has no bodies.
 #pragma once
 
@@ -14,7 +17,9 @@ class BodiesCsvWriter final : public FrameWriter {
  public:
   // Creates (truncates) DIR/bodies.csv with its header; with `resume`, keeps
   // its rows of the frames before it. Throws std::runtime_error.
-  explicit BodiesCsvWriter(const std::filesystem::path& out_dir, const ResumePoint* resume = nullptr);
+  // `dimension`: the run's, 2 or 3 (the columns).
+  explicit BodiesCsvWriter(const std::filesystem::path& out_dir, const ResumePoint* resume = nullptr,
+                           int dimension = 2);
   void write(const Snapshot& frame) override;
   std::size_t frames_written() const override { return frames_; }
 
@@ -22,6 +27,7 @@ class BodiesCsvWriter final : public FrameWriter {
   std::filesystem::path path_;
   std::ofstream out_;
   std::size_t frames_ = 0;
+  int dimension_ = 2;
 };
 
 }  // namespace flotsam::cli

@@ -320,7 +320,7 @@ int run_case(const RunOptions& options, std::ostream& log, bool log_is_tty, cons
     const std::string case_text = case_copy_text(scene, options);
     if (!restart) write_text_file(out_dir / "case.toml", case_text);
     frames->add(std::make_unique<CsvFrameWriter>(out_dir, resume));
-    if (!model.bodies.empty()) frames->add(std::make_unique<BodiesCsvWriter>(out_dir, resume));
+    if (!model.bodies.empty()) frames->add(std::make_unique<BodiesCsvWriter>(out_dir, resume, model.dimension));
     if (!model.gauges.empty()) frames->add(std::make_unique<GaugesCsvWriter>(out_dir, model, resume));
     if (!model.probes.empty()) frames->add(std::make_unique<ProbesCsvWriter>(out_dir, model, resume));
     for (const std::string& w : model.warnings) log << "flotsam run: warning: " << w << '\n';
@@ -363,6 +363,7 @@ int run_case(const RunOptions& options, std::ostream& log, bool log_is_tty, cons
   // What summary.json says before the first step
   RunSummary summary;
   summary.case_name = model.case_name;
+  summary.dimension = model.dimension;
   summary.threads = threads;
   summary.end_time = model.end_time;
   summary.setup_s = seconds_since(setup_start);

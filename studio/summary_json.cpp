@@ -36,6 +36,13 @@ nlohmann::ordered_json summary_to_json(const RunSummary& s) {
   j["particle_steps_per_s"] = finite_or_zero(s.particle_steps_per_s);
   j["bodies"] = nlohmann::ordered_json::object();
   for (const BodyFrame& b : s.bodies) {
+    if (s.dimension == 3) {
+      j["bodies"][b.name] = {
+          {"position", {finite_or_zero(b.x), finite_or_zero(b.y), finite_or_zero(b.z)}},
+          {"orientation", {finite_or_zero(b.roll), finite_or_zero(b.pitch), finite_or_zero(b.yaw)}},
+          {"velocity", {finite_or_zero(b.vx), finite_or_zero(b.vy), finite_or_zero(b.vz)}}};
+      continue;
+    }
     j["bodies"][b.name] = {{"position", {finite_or_zero(b.x), finite_or_zero(b.y)}},
                            {"angle", finite_or_zero(b.angle)},
                            {"velocity", {finite_or_zero(b.vx), finite_or_zero(b.vy)}}};

@@ -32,6 +32,7 @@ struct RunSummary {
   std::size_t body = 0;
   double particle_steps_per_s = 0.0;
   std::vector<BodyFrame> bodies;    // at the time of writing: position, angle, velocity
+  int dimension = 2;                 // the run's: 3D bodies have [x, y, z] and orientation [roll, pitch, yaw] deg
   // Extras
   std::string reason;                // why the run diverged or stopped (only written then)
   std::size_t removed = 0;           // particles that left the domain

@@ -88,11 +88,6 @@ std::string shape_text(const std::vector<hsize_t>& dims) {
   return s + "]";
 }
 
-// The BodySample member of each of kBodyColumns
-constexpr std::array<double BodySample::*, kBodyColumns.size()> kBodyMembers = {
-    &BodySample::x,  &BodySample::y,     &BodySample::angle, &BodySample::vx,
-    &BodySample::vy, &BodySample::omega, &BodySample::fx,    &BodySample::fy,
-    &BodySample::torque, &BodySample::mooring_fx, &BodySample::mooring_fy};
 
 // Names of the members of a group, in name order
 std::vector<std::string> member_names(hid_t group) {
@@ -381,8 +376,10 @@ Snapshot RunReader::frame(std::size_t k) const {
     for (const std::string& name : m.info.bodies) {
       BodySample& b = s.bodies.emplace_back();
       b.name = name;
-      for (std::size_t c = 0; c < kBodyColumns.size(); ++c) {
-        const std::string column = "bodies/" + name + "/" + std::string(kBodyColumns[c]);
+      const auto columns = body_columns(m.info.dimension);
+      const auto members = body_members(m.info.dimension);
+      for (std::size_t c = 0; c < columns.size(); ++c) {
+        const std::string column = "bodies/" + name + "/" + std::string(columns[c]);
         const Handle d = h5::dataset_open(m.file.get(), column);
         h5::require_number_dataset(d.get(), "/" + column);
         const Handle file_space = check(H5Dget_space(d.get()), H5Sclose, "cannot select");
@@ -391,7 +388,7 @@ Snapshot RunReader::frame(std::size_t k) const {
               "cannot select");
         const Handle mem_space = check(H5Screate_simple(1, &count, nullptr), H5Sclose, "cannot select");
         check(H5Dread(d.get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(), kDefault,
-                      &(b.*kBodyMembers[c])),
+                      &(b.*members[c])),
               "the data of /bodies/" + name + " cannot be read (damaged file)");
       }
     }
@@ -418,9 +415,11 @@ std::vector<BodySample> RunReader::body_series(std::size_t b) const {
   std::vector<BodySample> out(m.frames);
   try {
     h5::QuietErrors quiet;
-    for (std::size_t c = 0; c < kBodyMembers.size(); ++c) {
-      const std::vector<double> v = m.series(base + std::string(kBodyColumns[c]));
-      for (std::size_t k = 0; k < m.frames; ++k) out[k].*kBodyMembers[c] = v[k];
+    const auto columns = body_columns(m.info.dimension);
+    const auto members = body_members(m.info.dimension);
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      const std::vector<double> v = m.series(base + std::string(columns[c]));
+      for (std::size_t k = 0; k < m.frames; ++k) out[k].*members[c] = v[k];
     }
   } catch (const RecordError& e) {
     throw RecordError(m.where + e.what());

@@ -50,7 +50,7 @@ struct Recorder::Impl {
   Handle file;
   std::vector<Handle> fields;  // /frames/<frame_fields(dimension)>: x ... density (2D), position ... density (3D)
   Handle time, step, dt, count;                    // /frames/...
-  std::vector<std::array<Handle, kBodyColumns.size()>> body_series;
+  std::vector<std::vector<Handle>> body_series;  // [bodies][body_columns(dimension)]
   std::vector<Handle> gauge_series, probe_series;
   std::vector<float> row;  // scratch: one field by id (3 values per particle for a vector)
   std::vector<double> times;  // of the frames written (for run.xdmf)
@@ -148,8 +148,8 @@ Recorder::Recorder(const std::filesystem::path& path, const RunInfo& info)
           h5::write_attr(b.get(), "paddle", static_cast<long long>(geo.paddle ? 1 : 0));
         }
         auto& cols = m.body_series.emplace_back();
-        for (std::size_t k = 0; k < kBodyColumns.size(); ++k)
-          cols[k] = create_extendable(b.get(), std::string(kBodyColumns[k]), H5T_NATIVE_DOUBLE, 0, false);
+        for (const std::string_view column : body_columns(m.dimension))
+          cols.push_back(create_extendable(b.get(), std::string(column), H5T_NATIVE_DOUBLE, 0, false));
       }
     }
     {
@@ -237,8 +237,8 @@ Recorder::Recorder(const std::filesystem::path& path, const RunInfo& info, std::
       m.fields.push_back(keep("frames/" + std::string(field.name)));
     for (const std::string& name : info.bodies) {
       auto& cols = m.body_series.emplace_back();
-      for (std::size_t k = 0; k < kBodyColumns.size(); ++k)
-        cols[k] = keep("bodies/" + name + "/" + std::string(kBodyColumns[k]));
+      for (const std::string_view column : body_columns(m.dimension))
+        cols.push_back(keep("bodies/" + name + "/" + std::string(column)));
     }
     for (const SeriesSite& s : info.gauges) m.gauge_series.push_back(keep("gauges/" + s.name + "/elevation"));
     for (const SeriesSite& s : info.probes) m.probe_series.push_back(keep("probes/" + s.name + "/pressure"));
@@ -314,14 +314,12 @@ void Recorder::append(const Snapshot& frame, const FrameSeries& series) {
     // Time series (NaN where not given)
     const double nan = std::numeric_limits<double>::quiet_NaN();
     for (std::size_t b = 0; b < m.bodies; ++b) {
-      std::array<double, kBodyColumns.size()> v;
-      v.fill(nan);
-      if (b < series.bodies.size()) {
-        const BodySample& s = series.bodies[b];
-        v = {s.x, s.y, s.angle, s.vx, s.vy, s.omega, s.fx, s.fy, s.torque, s.mooring_fx, s.mooring_fy};
+      const auto columns = body_columns(m.dimension);
+      const auto members = body_members(m.dimension);
+      for (std::size_t k = 0; k < columns.size(); ++k) {
+        const double v = b < series.bodies.size() ? series.bodies[b].*members[k] : nan;
+        append_row(m.body_series[b][k].get(), row, 0, H5T_NATIVE_DOUBLE, &v, std::string(columns[k]));
       }
-      for (std::size_t k = 0; k < v.size(); ++k)
-        append_row(m.body_series[b][k].get(), row, 0, H5T_NATIVE_DOUBLE, &v[k], std::string(kBodyColumns[k]));
     }
     for (std::size_t g = 0; g < m.gauges; ++g) {
       const double v = g < series.gauge_elevation.size() ? series.gauge_elevation[g] : nan;

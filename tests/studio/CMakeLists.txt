@@ -21,7 +21,7 @@ add_dependencies(test_studio_cli flotsam)
 # run.h5, flotsam info and flotsam render end to end (record and render built)
 if(FLOTSAM_BUILD_RECORD AND FLOTSAM_BUILD_RENDER)
   flotsam_add_test(test_studio_record
-    SOURCES test_cli_record.cpp test_cli_record_3d.cpp test_cli_interrupt.cpp test_cli_restart.cpp
+    SOURCES test_cli_record.cpp test_cli_record_3d.cpp test_cli_interrupt.cpp test_cli_restart.cpp test_cli_restart_3d.cpp
     LIBS flotsam_cli)
   target_compile_definitions(test_studio_record PRIVATE FLOTSAM_EXE="$<TARGET_FILE:flotsam>")
   add_dependencies(test_studio_record flotsam)
