@@ -55,5 +55,64 @@ TEST(SummaryJson, BodiesByName) {
   EXPECT_DOUBLE_EQ(j["bodies"]["wedge"]["angle"].get<double>(), 0.0);
 }
 
+// A 3D body: its bodies.csv row has the 3D columns, summary.json its 3D position, orientation and velocity.
+Snapshot frame_with_body_3d() {
+  Snapshot s;
+  s.dimension = 3;
+  s.time = 0.5;
+  BodyFrame b;
+  b.name = "box";
+  b.x = 0.2;
+  b.y = 0.3;
+  b.z = 0.14;
+  b.qw = 0.5;
+  b.qx = 0.5;
+  b.qy = 0.5;
+  b.qz = 0.5;
+  b.roll = 90.0;
+  b.pitch = 0.0;
+  b.yaw = 90.0;
+  b.vz = -0.25;
+  b.wy = 1.5;
+  b.fz = 70.5;
+  b.ty = -2.0;
+  s.bodies.push_back(b);
+  return s;
+}
+
+TEST(BodiesCsv, ThreeDimensionalColumns) {
+  const auto dir = std::filesystem::temp_directory_path() / "flotsam_bodies_csv_3d_test";
+  std::filesystem::create_directories(dir);
+  {
+    BodiesCsvWriter w(dir, nullptr, 3);
+    w.write(frame_with_body_3d());
+  }
+  std::ifstream in(dir / "bodies.csv");
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  EXPECT_EQ(header,
+            "time,body,x,y,z,qw,qx,qy,qz,roll,pitch,yaw,vx,vy,vz,wx,wy,wz,fx,fy,fz,tx,ty,tz,mooring_fx,mooring_fy,"
+            "mooring_fz");
+  EXPECT_EQ(row, "0.5,box,0.2,0.3,0.14,0.5,0.5,0.5,0.5,90,0,90,0,0,-0.25,0,1.5,0,0,0,70.5,0,-2,0,0,0,0");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SummaryJson, ThreeDimensionalBodies) {
+  RunSummary s;
+  s.dimension = 3;
+  s.bodies = frame_with_body_3d().bodies;
+  const auto j = summary_to_json(s);
+  const auto& b = j["bodies"]["box"];
+  ASSERT_EQ(b["position"].size(), 3u);
+  EXPECT_DOUBLE_EQ(b["position"][2].get<double>(), 0.14);
+  ASSERT_EQ(b["orientation"].size(), 3u);
+  EXPECT_DOUBLE_EQ(b["orientation"][0].get<double>(), 90.0);
+  EXPECT_DOUBLE_EQ(b["orientation"][2].get<double>(), 90.0);
+  ASSERT_EQ(b["velocity"].size(), 3u);
+  EXPECT_DOUBLE_EQ(b["velocity"][2].get<double>(), -0.25);
+  EXPECT_FALSE(b.contains("angle"));
+}
+
 }  // namespace
 }  // namespace flotsam::cli
