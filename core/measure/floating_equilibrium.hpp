@@ -8,7 +8,8 @@
 // depth: water was removed where the body started, so the level is
 //   (fluid particle count x area per particle + m / rho0) / tank width
 // (the level of the water at rest density; the compressed water stands
-// rho0 g H^2 / (2 K) lower, which is reported alongside).
+// rho0 g H^2 / (2 K) lower, which is reported alongside). In 3D the same with
+// volumes over the tank's area and the body's volume m / rho0.
 #pragma once
 
 #include <cstddef>
@@ -27,6 +28,11 @@ double cylinder_centre_above_level(double radius, double submerged_area);
 // height less its draft A / breadth.
 double box_centre_above_level(double breadth, double height, double submerged_area);
 
+// Height of a floating sphere's centre above the water level: the draft d
+// solves pi d^2 (3 R - d) / 3 = V, the volume of the spherical cap of depth
+// d (bisection).
+double sphere_centre_above_level(double radius, double submerged_volume);
+
 // Sample times every 0.02 s from 0.02 s up to the end (inclusive).
 std::vector<double> floating_sample_times(double end_time);
 
@@ -37,6 +43,10 @@ struct FloatingOptions {
   double rest_density = 0.0;   // rho0, kg/m^3
   double body_mass = 0.0;      // kg per metre
   double tank_width = 0.0;     // m
+  // 3D (z up): the level is the volume over the tank's area width x breadth,
+  // the centre height the body's z; body_mass then in kg.
+  int dimension = 2;
+  double tank_breadth = 0.0;   // m, along y (3D)
 };
 
 // Accumulates snapshots: the mean centre height over the window, and the
