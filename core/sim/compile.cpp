@@ -40,10 +40,9 @@ double expected_max_speed(const Scene& scene, const ParticleArrays& p, double ro
 void check_3d_support(const Scene& scene) {
   const auto unsupported = [](const std::string& what) {
     throw CompileError(what + " are not simulated in 3D yet (3D cases have water, walls, periodic directions, "
-                              "a beach, damping zones, wave gauges and pressure probes; bodies and paddles in 3D "
-                              "follow)");
+                              "a beach, damping zones, wave gauges, pressure probes and free, fixed or "
+                              "constant-velocity bodies; paddles and moorings in 3D follow)");
   };
-  if (!scene.bodies.empty()) unsupported("bodies ([[body]])");
   if (!scene.moorings.empty()) unsupported("moorings ([[mooring]])");
   if (!scene.paddles.empty()) unsupported("paddles ([[paddle]])");
   if (scene.initial_flow.type != InitialFlowType::none) unsupported("initial flows ([initial_flow])");
@@ -125,6 +124,8 @@ Compiled compile(const Scene& scene) {
   // Rigid bodies: contact springs as stiff as the water (K = B, Pa = N/m per m per pair).
   m.body_constants = BodyConstants{static_cast<Real>(m.particle_mass), static_cast<Real>(m.spacing),
                                    static_cast<Real>(m.eos_stiffness), {m.gravity[0], m.gravity[1]}};
+  m.body_constants.dimension = dim;
+  m.body_constants.gravity_3d = m.gravity;
   m.body_contact = !m.bodies.empty();
 
   // Divergence bounds: density within 30% of rest (as DualSPHysics' RhopOut), speed below c0.
@@ -163,7 +164,7 @@ Compiled compile(const Scene& scene) {
       if (s.particles.kind[i] == ParticleKind::fluid) top = std::max(top, static_cast<double>(height[i]));
     }
     m.still_water_surface = top + 0.5 * lattice.row;
-    impact_start_warnings(scene, m.still_water_surface, m.warnings);
+    if (dim == 2) impact_start_warnings(scene, m.still_water_surface, m.warnings);  // 2D outlines
   }
   if (scene.initial_flow.type == InitialFlowType::taylor_green) set_taylor_green(scene, eos, s.particles);
   if (scene.initial_flow.type == InitialFlowType::progressive_wave) {
