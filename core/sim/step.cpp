@@ -140,12 +140,23 @@ void remove_escaped(const Model& m, State& s) {
       if (memory->size() == n) (*memory)[i] += shift;
     }
   }
+  // The bounded directions' coordinates and bounds, looked up once.
+  const Real* bounded[3] = {};
+  double lower[3] = {}, upper[3] = {};
+  int walled = 0;
+  for (int d = 0; d < dims; ++d) {
+    if (m.periodic[d]) continue;
+    bounded[walled] = p.position(d)->data();
+    lower[walled] = m.domain_min[d];
+    upper[walled] = m.domain_max[d];
+    ++walled;
+  }
+  const ParticleKind* kind = p.kind.data();
   auto outside = [&](std::size_t i) {
-    if (p.kind[i] == ParticleKind::body) return false;  // bodies keep their particles wherever they go
-    for (int d = 0; d < dims; ++d) {
-      if (m.periodic[d]) continue;
-      const double c = (*p.position(d))[i];
-      if (c < m.domain_min[d] || c >= m.domain_max[d]) return true;
+    if (kind[i] == ParticleKind::body) return false;  // bodies keep their particles wherever they go
+    for (int d = 0; d < walled; ++d) {
+      const double c = bounded[d][i];
+      if (c < lower[d] || c >= upper[d]) return true;
     }
     return false;
   };
