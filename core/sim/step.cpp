@@ -31,11 +31,17 @@ StepResult step_fluid_only(const Model& m, State& s, double stop_time);
 
 namespace {
 
+// Every per-particle array of reals (z and vz are empty in 2D), in one list
+// for the stages that reorder or compact them all.
+std::array<std::vector<Real>*, 8> real_arrays(ParticleArrays& p) {
+  return {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.density, &p.pressure};
+}
+
 // Stage neighbour_grid: sort every per-particle array by cell.
 void sort_particles(State& s) {
   ParticleArrays& p = s.particles;
   sort_by_cell(s.grid, p.x, p.y, p.z, s.order);
-  for (std::vector<Real>* a : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.density, &p.pressure}) {
+  for (std::vector<Real>* a : real_arrays(p)) {
     if (a->size() == p.size()) apply_order(*a, s.order, s.scratch_real);  // z, vz: 3D only
   }
   apply_order(p.kind, s.order, s.scratch_kind);
@@ -163,7 +169,7 @@ void remove_escaped(const Model& m, State& s) {
   // The arrays to compact: z and vz (and the memory's) only where in use.
   std::array<std::vector<Real>*, 15> in_use{};  // no allocation in a step
   std::size_t arrays = 0;
-  for (std::vector<Real>* a : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.density, &p.pressure}) {
+  for (std::vector<Real>* a : real_arrays(p)) {
     if (a->size() == n) in_use[arrays++] = a;
   }
   for (std::vector<Real>* a : s.memory.arrays()) {
