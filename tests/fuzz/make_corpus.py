@@ -7,7 +7,9 @@ fuzz_case_parser: every case in cases/, every case text of tests/scene/test_case
 broken variants (one defect each) and cases with --set overrides (the "#--set"
 section, see case_parser_fuzz.cpp).
 fuzz_run_reader: a tiny valid run.h5 written by `flotsam run` (a body, a gauge,
-a probe, three frames, a checkpoint), truncated copies of it, its attributes
+a probe, three frames, a checkpoint), truncated copies of it, a tiny 3D one
+(a box on a mooring line, a gauge, a probe: [n, 3] positions, the quaternion,
+/moorings) and a truncated copy of that, its attributes
 in a file of HDF5's earliest format (which the reader refuses at the
 superblock), and a text file. Needs h5py (python3-h5py).
 """
@@ -166,6 +168,64 @@ position = [0.14, 0.06]
 """
 
 
+RUN_CASE_3D = """[case]
+name = "fuzz-seed-3d"
+end_time = 0.002
+output_interval = 0.002
+
+[fluid]
+spacing = 0.04
+gravity = [0.0, 0.0, -9.81]
+
+[tank]
+size = [0.24, 0.2, 0.2]
+water_depth = 0.1
+
+[[body]]
+name = "box"
+shape = { type = "box", size = [0.12, 0.12, 0.12] }
+position = [0.12, 0.1, 0.1]
+density = 500.0
+
+[[mooring]]
+body = "box"
+anchor = [0.12, 0.1, 0.0]
+attachment = [0.0, 0.0, -0.06]
+slack = 0.01
+stiffness = 100.0
+
+[[gauge]]
+name = "g"
+x = 0.04
+y = 0.1
+
+[[probe]]
+name = "p"
+position = [0.12, 0.1, 0.02]
+"""
+
+
+def run_of(flotsam, tmp, name, text):
+    """The bytes of the run.h5 that `flotsam run` writes for the case `text`."""
+    case = os.path.join(tmp, name + ".toml")
+    with open(case, "w") as f:
+        f.write(text)
+    out = os.path.join(tmp, name)
+    subprocess.run([flotsam, "run", case, "-o", out, "--quiet"], check=True)
+    with open(os.path.join(out, "run.h5"), "rb") as f:
+        return f.read()
+
+
+def run_reader_3d_seeds(flotsam):
+    tmp = tempfile.mkdtemp(prefix="flotsam-corpus-")
+    try:
+        data = run_of(flotsam, tmp, "case-3d", RUN_CASE_3D)
+        write("fuzz_run_reader", "run-3d.h5", data)
+        write("fuzz_run_reader", "run-3d-cut50.h5", data[: len(data) // 2])
+    finally:
+        shutil.rmtree(tmp)
+
+
 def run_reader_seeds(flotsam):
     tmp = tempfile.mkdtemp(prefix="flotsam-corpus-")
     try:
@@ -200,6 +260,7 @@ def main():
         shutil.rmtree(os.path.join(CORPUS, target), ignore_errors=True)
     case_parser_seeds()
     run_reader_seeds(os.path.abspath(sys.argv[1]))
+    run_reader_3d_seeds(os.path.abspath(sys.argv[1]))
 
 
 if __name__ == "__main__":
