@@ -11,7 +11,7 @@ namespace {
 constexpr std::string_view kernel_names[] = {"wendland", "cubic"};
 constexpr std::string_view lattice_names[] = {"hexagonal", "square"};
 constexpr std::string_view viscosity_names[] = {"artificial", "laminar_sps"};
-constexpr std::string_view diffusion_names[] = {"fourtakas", "molteni", "none"};
+constexpr std::string_view diffusion_names[] = {"fourtakas", "molteni", "none", "antuono"};
 constexpr std::string_view integrator_names[] = {"symplectic", "verlet"};
 constexpr std::string_view shifting_names[] = {"none", "fickian", "sun_2017"};
 constexpr std::string_view wall_names[] = {"dynamic", "adami_2012"};
@@ -83,14 +83,19 @@ std::span<const Param<FluidSettings>> fluid_parameters() {
           {.key = "viscosity.nu", .unit = "m^2/s", .description = "kinematic viscosity",
            .range = non_negative(), .applies_to = only(ViscosityModel::laminar_sps)}),
       param<&F::density_diffusion, &D::model>(
-          {.key = "density_diffusion.model", .description = "density diffusion term",
+          {.key = "density_diffusion.model",
+           .description = "density diffusion term: fourtakas (Fourtakas et al. 2019), molteni (Molteni & "
+                          "Colagrossi 2009), antuono (delta-SPH, Antuono et al. 2010; with shifting.model = "
+                          "sun_2017 it is delta-plus-SPH, Sun et al. 2017) or none",
            .choices = diffusion_names, .selector = true}),
       param<&F::density_diffusion, &D::delta>(
           {.key = "density_diffusion.delta", .description = "density diffusion coefficient",
            .range = non_negative(),
-           .applies_to = only(DiffusionModel::fourtakas, DiffusionModel::molteni)}),
+           .applies_to = only(DiffusionModel::fourtakas, DiffusionModel::molteni, DiffusionModel::antuono)}),
       param<&F::shifting, &S::model>(
-          {.key = "shifting.model", .description = "particle shifting (confined flows)",
+          {.key = "shifting.model",
+           .description = "particle shifting (confined flows); sun_2017 with density_diffusion.model = "
+                          "antuono is delta-plus-SPH (Sun et al. 2017)",
            .choices = shifting_names, .selector = true}),
       param<&F::shifting, &S::coefficient>(
           {.key = "shifting.coefficient", .description = "shifting coefficient A",

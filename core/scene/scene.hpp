@@ -28,7 +28,7 @@ constexpr Vec3d default_gravity(int dimension) {
 enum class KernelType { wendland, cubic };
 enum class LatticeType { hexagonal, square };
 enum class ViscosityModel { artificial, laminar_sps };
-enum class DiffusionModel { fourtakas, molteni, none };
+enum class DiffusionModel { fourtakas, molteni, none, antuono };
 enum class IntegratorType { symplectic, verlet };
 enum class ShiftingModel { none, fickian, sun_2017 };
 enum class WallModel { dynamic, adami_2012 };

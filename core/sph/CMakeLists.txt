@@ -7,6 +7,7 @@ add_library(flotsam_sph STATIC
   integrators.cpp
   lind_2012_shifting.cpp
   sun_2017_shifting.cpp
+  antuono_2010.cpp
   adami_2012_boundary_pressure.cpp
 )
 target_include_directories(flotsam_sph PUBLIC ${PROJECT_SOURCE_DIR}/core)

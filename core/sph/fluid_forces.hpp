@@ -49,6 +49,7 @@ struct FluidRates {
   std::vector<Real> fluid_weight;    // [n] 1 for a fluid particle, 0 for a boundary one
   std::vector<std::uint32_t> blocks; // start of each block of particles sharing one neighbour set, then n
   std::vector<Real> sps_over_density;  // [3 n] txx, txy, tyy over rho (2D), [6 n] txx, txy, txz, tyy, tyz, tzz (3D); laminar_sps only
+  std::vector<Real> density_gradient;  // [D n] renormalised grad rho, rows x, y (, z), kg/m^4 (antuono only; sph/antuono_2010.hpp)
   std::vector<float> pair_copies;      // [fields x n] float copies of the pair loop's fields (float pairs only)
   Real max_acceleration = 0;         // max |a| over fluid particles, m/s^2
   Real max_viscous_rate = 0;         // max |h v_ij . r_ij / (r^2 + eta^2)|, m/s

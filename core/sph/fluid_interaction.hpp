@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <type_traits>
 
+#include "sph/antuono_2010.hpp"
 #include "sph/dalrymple_rogers_2006_sps.hpp"
 #include "sph/fluid_forces.hpp"
 #include "sph/fourtakas_2019.hpp"
@@ -150,6 +151,8 @@ struct Lanes {
   alignas(64) T ax[n], ay[n], dr[n], visc[n];  // the sums
   alignas(64) T az[nz];
   alignas(64) T half_gradient[n];  // k of the hydrostatic density gradient (Fourtakas only), kg s^2/m^5
+  alignas(64) T grx[n], gry[n];    // renormalised density gradient (antuono only), kg/m^4
+  alignas(64) T grz[nz];
 };
 
 // Constants of the pair terms. rho_base is subtracted from the densities the
@@ -167,6 +170,7 @@ template <class T>
 struct PairFields {
   const T *x, *y, *z, *vx, *vy, *vz, *rho, *pterm, *vol, *fluid;  // z, vz: 3D only
   const T *t[6];  // T / rho (laminar_sps only): xx, xy, yy (2D); xx, xy, xz, yy, yz, zz (3D)
+  const T *gr[3];  // renormalised density gradient, x, y (, z) (antuono only)
 };
 
 // The build targets generic x86-64 (SSE2: two doubles per vector) unless
@@ -209,6 +213,11 @@ FLOTSAM_VECTOR_CLONES void pair_run(const PairConstants<T>& c, const Kernel& ker
     T zj = 0, vzj = 0;
     if constexpr (k3) { zj = f.z[j] + sz; vzj = f.vz[j]; }
     const T rhoj = f.rho[j], prj = f.pterm[j], volj = f.vol[j], fj = f.fluid[j];
+    T grxj = 0, gryj = 0, grzj = 0;  // the neighbour's renormalised density gradient (antuono)
+    if constexpr (kDiffusion == DiffusionModel::antuono) {
+      grxj = f.gr[0][j]; gryj = f.gr[1][j];
+      if constexpr (k3) grzj = f.gr[2][j];
+    }
     T kj = 0;  // the neighbour's half hydrostatic gradient (Fourtakas), once per neighbour
     if constexpr (kDiffusion == DiffusionModel::fourtakas) {
       kj = fourtakas_2019_half_gradient(c.rho0_over_c0sq, c.compress_a1, c.compress_a2,
@@ -242,7 +251,12 @@ FLOTSAM_VECTOR_CLONES void pair_run(const PairConstants<T>& c, const Kernel& ker
       const T continuity = mass * F * v_dot_r;
       L.dr[l] += pair ? continuity : T(0);
       // Density diffusion between fluid particles.
-      if constexpr (kDiffusion != DiffusionModel::none) {
+      if constexpr (kDiffusion == DiffusionModel::antuono) {
+        T grad_dot_r = (L.grx[l] + grxj) * dx + (L.gry[l] + gryj) * dy;  // (<grad rho>_i + <grad rho>_j) . r_ij
+        if constexpr (k3) grad_dot_r += (L.grz[l] + grzj) * dz;
+        const T diffusion = antuono_2010_term(two_delta_h_c0, rhoj - L.rho[l], grad_dot_r, F, volj);
+        L.dr[l] += pair ? diffusion * L.fluid[l] * fj : T(0);  // fluid-fluid pairs only
+      } else if constexpr (kDiffusion != DiffusionModel::none) {
         T drho = rhoj - L.rho[l];
         if constexpr (kDiffusion == DiffusionModel::fourtakas) {
           T g_dot_r = gx * dx + gy * dy;
@@ -322,6 +336,14 @@ void interact(const FluidParameters& prm, const ParticleArrays& P, const Neighbo
                         T(rho_base)};
   const Real* rho = P.density.data(); const Real* p = P.pressure.data();
   const ParticleKind* kind = P.kind.data();
+  // delta-SPH: the renormalised density gradients, a pre-pass over the
+  // neighbours (antuono_2010.hpp); [D n] rows x, y (, z).
+  constexpr bool kAntuono = kDiffusion == DiffusionModel::antuono;
+  const Real* gradient_rows[3] = {};
+  if constexpr (kAntuono) {
+    antuono_2010_density_gradient(prm, P, grid, out);
+    for (int d = 0; d < D; ++d) gradient_rows[d] = out.density_gradient.data() + static_cast<std::size_t>(d) * n;
+  }
 
   // Per-particle factors of the pair terms, once per particle rather than once
   // per pair (the same operations, so the same bits): p_j / rho_j^2, m / rho_j,
@@ -350,13 +372,17 @@ void interact(const FluidParameters& prm, const ParticleArrays& P, const Neighbo
   PairFields<T> f{};
   if constexpr (kFloatPairs) {
     // Float copies, [fields x n]: x, y, vx, vy, rho - rho0, p/rho^2, m/rho,
-    // fluid, then z, vz (3D), then T/rho (SPS).
-    const Real* source[16] = {P.x.data(), P.y.data(), P.vx.data(), P.vy.data(), rho, pterm, vol, fluid};
+    // fluid, then z, vz (3D), then T/rho (SPS), then grad rho (antuono).
+    const Real* source[19] = {P.x.data(), P.y.data(), P.vx.data(), P.vy.data(), rho, pterm, vol, fluid};
     std::size_t fields = 8;
     if constexpr (k3) { source[fields++] = P.z.data(); source[fields++] = P.vz.data(); }
     const std::size_t first_stress = fields;
     if constexpr (kLaminar) {
       for (int k = 0; k < kStress; ++k) source[fields++] = sps_rows[k];
+    }
+    const std::size_t first_gradient = fields;
+    if constexpr (kAntuono) {
+      for (int d = 0; d < D; ++d) source[fields++] = gradient_rows[d];
     }
     out.pair_copies.resize(fields * n);
     T* a = out.pair_copies.data();
@@ -370,11 +396,17 @@ void interact(const FluidParameters& prm, const ParticleArrays& P, const Neighbo
     if constexpr (kLaminar) {
       for (int k = 0; k < kStress; ++k) f.t[k] = a + (first_stress + static_cast<std::size_t>(k)) * n;
     }
+    if constexpr (kAntuono) {
+      for (int d = 0; d < D; ++d) f.gr[d] = a + (first_gradient + static_cast<std::size_t>(d)) * n;
+    }
   } else {
     f.x = P.x.data(); f.y = P.y.data(); f.vx = P.vx.data(); f.vy = P.vy.data(); f.rho = rho;
     f.pterm = pterm; f.vol = vol; f.fluid = fluid;
     if constexpr (k3) { f.z = P.z.data(); f.vz = P.vz.data(); }
     for (int k = 0; k < kStress; ++k) f.t[k] = sps_rows[k];
+    if constexpr (kAntuono) {
+      for (int d = 0; d < D; ++d) f.gr[d] = gradient_rows[d];
+    }
   }
   form_blocks(grid, n, Lanes<T, D>::n, out.blocks);
   const std::uint32_t* blocks = out.blocks.data();
@@ -405,6 +437,10 @@ void interact(const FluidParameters& prm, const ParticleArrays& P, const Neighbo
         L.txx[l] = L.txy[l] = L.tyy[l] = 0;
       }
       L.ax[l] = L.ay[l] = L.dr[l] = L.visc[l] = 0;
+      if constexpr (kAntuono) {
+        L.grx[l] = f.gr[0][i]; L.gry[l] = f.gr[1][i];
+        if constexpr (k3) L.grz[l] = f.gr[2][i];
+      }
       L.half_gradient[l] = kDiffusion == DiffusionModel::fourtakas
                                ? fourtakas_2019_half_gradient(c.rho0_over_c0sq, c.compress_a1, c.compress_a2,
                                                               L.rho[l] * c.inv_rho0 + c.excess_shift)
@@ -454,6 +490,7 @@ void dispatch_diffusion(const FluidParameters& prm, const ParticleArrays& P, con
     case DiffusionModel::fourtakas: return interact<D, T, Kernel, kViscosity, DiffusionModel::fourtakas>(prm, P, g, out);
     case DiffusionModel::molteni: return interact<D, T, Kernel, kViscosity, DiffusionModel::molteni>(prm, P, g, out);
     case DiffusionModel::none: return interact<D, T, Kernel, kViscosity, DiffusionModel::none>(prm, P, g, out);
+    case DiffusionModel::antuono: return interact<D, T, Kernel, kViscosity, DiffusionModel::antuono>(prm, P, g, out);
   }
 }
 

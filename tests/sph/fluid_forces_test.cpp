@@ -4,6 +4,10 @@
 //   density diffusion, fluid-fluid (Molteni & Colagrossi 2009; hydrostatic
 //   part removed after Fourtakas et al. 2019, sph/fourtakas_2019.hpp):
 //     + delta h c0 sum_j 2 (rho_j - rho_i - rho^H_ji) r_ji . grad_i W_ij / (r^2 + eta^2) V_j
+//   or delta-SPH (Antuono et al. 2010, sph/antuono_2010.hpp), fluid-fluid:
+//     + delta h c0 sum_j [2 (rho_j - rho_i) r_ji / r^2 - (G_i + G_j)] . grad_i W_ij V_j,
+//     G_i = M_i^-1 sum_j (rho_j - rho_i) grad_i W_ij V_j, M_i = sum_j r_ji (x) grad_i W_ij V_j
+//     (fluid j only; G_i without M_i^-1 where M_i's smallest eigenvalue is below 0.2)
 //   momentum (Monaghan 1992 symmetric pressure, artificial viscosity):
 //     dv_i/dt = -sum_j m (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij + g
 //   or laminar (Lo & Shao 2002) + SPS (Dalrymple & Rogers 2006) in place of Pi:
@@ -235,6 +239,68 @@ Reference reference(const Scene& s) {
     return 0.5 * kRho0 / (kC0 * kC0) * (1 + a1 * e + a2 * e * e);
   };
 
+  // delta-SPH: the renormalised density gradient G_i, solved by Gaussian
+  // elimination; the smallest eigenvalue of M_i by Jacobi rotations.
+  std::vector<std::array<double, 3>> G(n, {0, 0, 0});
+  for (std::size_t i = 0; i < n && c.diffusion == DiffusionModel::antuono; ++i) {
+    if (!fluid(i)) continue;
+    double M[3][3] = {}, g[3] = {};
+    for (std::size_t j = 0; j < n; ++j) {
+      double r[3];
+      const double r2 = separation(i, j, r);
+      if (j == i || !in_support(r2) || !fluid(j)) continue;
+      const double F = kernel.gradient_factor(std::sqrt(r2)), V = m / P.density[j];
+      for (int a = 0; a < D; ++a) {
+        g[a] += (P.density[j] - P.density[i]) * F * r[a] * V;
+        for (int b = 0; b < D; ++b) M[a][b] += -r[a] * F * r[b] * V;  // r_ji (x) grad_i W_ij
+      }
+    }
+    double E[3][3];
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) E[a][b] = M[a][b];
+    for (int sweep = 0; sweep < 50; ++sweep)
+      for (int p = 0; p < D; ++p)
+        for (int q = p + 1; q < D; ++q) {
+          if (std::abs(E[p][q]) < 1e-300) continue;
+          const double theta = 0.5 * std::atan2(2 * E[p][q], E[q][q] - E[p][p]);
+          const double cs = std::cos(theta), sn = std::sin(theta);
+          for (int k = 0; k < D; ++k) {  // E <- E J
+            const double ekp = E[k][p], ekq = E[k][q];
+            E[k][p] = cs * ekp - sn * ekq;
+            E[k][q] = sn * ekp + cs * ekq;
+          }
+          for (int k = 0; k < D; ++k) {  // E <- J^T E
+            const double epk = E[p][k], eqk = E[q][k];
+            E[p][k] = cs * epk - sn * eqk;
+            E[q][k] = sn * epk + cs * eqk;
+          }
+        }
+    double smallest = E[0][0];
+    for (int a = 1; a < D; ++a) smallest = std::min(smallest, E[a][a]);
+    if (smallest < 0.2) {
+      for (int a = 0; a < D; ++a) G[i][a] = g[a];
+      continue;
+    }
+    // Solve M G = g (partial pivoting)
+    double A[3][4];
+    for (int a = 0; a < D; ++a) {
+      for (int b = 0; b < D; ++b) A[a][b] = M[a][b];
+      A[a][D] = g[a];
+    }
+    for (int col = 0; col < D; ++col) {
+      int piv = col;
+      for (int row = col + 1; row < D; ++row)
+        if (std::abs(A[row][col]) > std::abs(A[piv][col])) piv = row;
+      for (int k = 0; k <= D; ++k) std::swap(A[col][k], A[piv][k]);
+      for (int row = 0; row < D; ++row) {
+        if (row == col) continue;
+        const double f = A[row][col] / A[col][col];
+        for (int k = 0; k <= D; ++k) A[row][k] -= f * A[col][k];
+      }
+    }
+    for (int a = 0; a < D; ++a) G[i][a] = A[a][D] / A[a][a];
+  }
+
   Reference out;
   out.a.assign(n, {0, 0, 0});
   out.density_rate.assign(n, 0);
@@ -268,7 +334,13 @@ Reference reference(const Scene& s) {
           drho -= (half_gradient(rho_i) + half_gradient(rho_j)) * g_dot_rji;
         }
         // psi_ij . grad_i W_ij with psi = 2 drho r_ji / (r^2 + eta^2), r_ji . r_ij = -r^2
-        const double t = prm.delta * h * kC0 * 2 * drho * -F * r2 / (r2 + eta2) * (m / rho_j);
+        double t = prm.delta * h * kC0 * 2 * drho * -F * r2 / (r2 + eta2) * (m / rho_j);
+        if (c.diffusion == DiffusionModel::antuono) {
+          // psi = 2 drho r_ji / r^2 - (G_i + G_j)
+          double psi_dot_grad = 0;
+          for (int d = 0; d < D; ++d) psi_dot_grad += (2 * drho * -r[d] / r2 - (G[i][d] + G[j][d])) * F * r[d];
+          t = prm.delta * h * kC0 * psi_dot_grad * (m / rho_j);
+        }
         diff += t;
         rate_abs += std::abs(t);
       }
@@ -321,9 +393,10 @@ std::string case_name(const Case& c) {
   std::string name = std::to_string(c.dimension) + "D_";
   name += c.kernel == KernelType::wendland ? "Wendland_" : "Cubic_";
   name += c.viscosity == ViscosityModel::artificial ? "Artificial_" : "LaminarSps_";
-  name += c.diffusion == DiffusionModel::fourtakas ? "Fourtakas_" : c.diffusion == DiffusionModel::molteni
-                                                                         ? "Molteni_"
-                                                                         : "NoDiffusion_";
+  name += c.diffusion == DiffusionModel::fourtakas ? "Fourtakas_"
+          : c.diffusion == DiffusionModel::molteni ? "Molteni_"
+          : c.diffusion == DiffusionModel::antuono ? "Antuono_"
+                                                   : "NoDiffusion_";
   name += "Periodic";
   const char* axes = "XYZ";
   bool any = false;
@@ -340,7 +413,8 @@ std::vector<Case> all_cases() {
   for (int D : {2, 3})
     for (KernelType k : {KernelType::wendland, KernelType::cubic})
       for (ViscosityModel v : {ViscosityModel::artificial, ViscosityModel::laminar_sps})
-        for (DiffusionModel f : {DiffusionModel::fourtakas, DiffusionModel::molteni, DiffusionModel::none})
+        for (DiffusionModel f : {DiffusionModel::fourtakas, DiffusionModel::molteni, DiffusionModel::none,
+                                 DiffusionModel::antuono})
           for (int mask = 0; mask < (D == 3 ? 8 : 4); ++mask)
             for (Real pb : {Real(0), Real(500)}) {
               Case c;
@@ -500,7 +574,7 @@ TEST(FluidForces3D, MomentumIsConservedInAPeriodicBox) {
 TEST(FluidForces3D, UniformPressureLatticeAtRestStaysAtRest) {
   for (KernelType k : {KernelType::wendland, KernelType::cubic})
     for (ViscosityModel v : {ViscosityModel::artificial, ViscosityModel::laminar_sps})
-      for (DiffusionModel f : {DiffusionModel::fourtakas, DiffusionModel::molteni})
+      for (DiffusionModel f : {DiffusionModel::fourtakas, DiffusionModel::molteni, DiffusionModel::antuono})
         for (Real pb : {Real(0), Real(1000)}) {
           Case c;
           c.dimension = 3; c.kernel = k; c.viscosity = v; c.diffusion = f; c.background = pb;
