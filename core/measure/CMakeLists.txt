@@ -11,6 +11,7 @@ add_library(flotsam_measure STATIC
   wave_gauge.cpp
   wave_record.cpp
   water_height.cpp
+  signal_spread.cpp
 )
 target_include_directories(flotsam_measure PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(flotsam_measure PUBLIC flotsam_sim PRIVATE flotsam_warnings)

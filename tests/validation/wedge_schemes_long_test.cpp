@@ -1,0 +1,39 @@
+// Issue 17, quiet pressure: the density-diffusion schemes measured against
+// each other on the constant-speed wedges at the CI test's spacing (dx 0.01),
+// one after the other in one process (wedge_noise_support.hpp). Prints the
+// table that docs/validation.md records and writes it to
+// build/validation/wedge_schemes.csv; asserts the issue's criterion
+// (std(Cs) < 10% of its mean over V t / z_k in [0.2, 0.8]) for every scheme,
+// so it fails while any scheme misses it (label "long": the record of the
+// comparison, not a CI gate; wedge_quiet_pressure_test.cpp gates the best).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "validation_support.hpp"
+#include "wedge_noise_support.hpp"
+
+namespace flotsam {
+namespace {
+
+TEST(WedgeSchemes, EverySchemeMeasuredOnBothWedges) {
+  std::vector<std::vector<double>> rows;
+  std::printf("%-18s %4s %8s %8s %8s %8s %7s\n", "scheme", "deg", "mean Cs", "std Cs", "std/mean", "wall s",
+              "steps");
+  const auto schemes = validation::diffusion_schemes();
+  for (std::size_t k = 0; k < schemes.size(); ++k) {
+    for (int deg : {30, 45}) {
+      const validation::WedgeNoise w = validation::measure_wedge_noise(deg, 0.01, schemes[k]);
+      std::printf("%-18s %4d %8.3f %8.3f %7.1f%% %8.1f %7lld\n", schemes[k].name.c_str(), deg, w.cs.mean,
+                  w.cs.std_dev, 100 * w.cs.relative, w.wall_seconds, w.steps);
+      std::fflush(stdout);
+      rows.push_back({double(k), double(deg), w.cs.mean, w.cs.std_dev, w.cs.relative, w.wall_seconds,
+                      double(w.steps)});
+      EXPECT_LT(w.cs.relative, 0.10) << schemes[k].name << " at " << deg << " deg";
+    }
+  }
+  validation::write_csv("wedge_schemes.csv", "scheme_index,deadrise_deg,mean_cs,std_cs,relative,wall_s,steps", rows);
+}
+
+}  // namespace
+}  // namespace flotsam
