@@ -30,7 +30,7 @@ target_compile_definitions(body_validation_tests PRIVATE
   FLOTSAM_VALIDATION_OUT="${PROJECT_BINARY_DIR}/validation")
 flotsam_add_test(body_validation_long_tests
   SOURCES validation_support.cpp floating_support.cpp floating_long_test.cpp wedge_drop_support.cpp wedge_drop_test.cpp
-    wedge_free_fall_test.cpp wedge_noise_support.cpp wedge_schemes_long_test.cpp
+    wedge_free_fall_test.cpp wedge_noise_support.cpp wedge_schemes_long_test.cpp wedge_quiet_pressure_long_test.cpp
   LIBS flotsam_measure flotsam_scene
   LABELS long)
 target_compile_definitions(body_validation_long_tests PRIVATE

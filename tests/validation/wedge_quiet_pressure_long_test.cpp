@@ -1,0 +1,28 @@
+// Issue 17's noise criterion for the constant-speed wedges at CI resolution
+// (dx 0.01): the raw slamming coefficient's standard deviation over
+// V t / z_k in [0.2, 0.8] below 10% of its mean, 30 and 45 deg, for the best
+// of the measured schemes (wedge_schemes_long_test.cpp, docs/validation.md
+// "Quiet pressure"): Molteni & Colagrossi 2009 diffusion, 18.0% and 13.5%
+// measured. No scheme meets it at this spacing, so the test carries the label
+// "long" (it fails) until one does.
+#include <gtest/gtest.h>
+
+#include "wedge_noise_support.hpp"
+
+namespace flotsam {
+namespace {
+
+const validation::DiffusionScheme kBest{"molteni", {"fluid.density_diffusion.model=molteni"}};
+
+TEST(WedgeQuietPressure, ThirtyDegreesStdBelowTenPercentOfMean) {
+  const validation::WedgeNoise w = validation::measure_wedge_noise(30, 0.01, kBest);
+  EXPECT_LT(w.cs.relative, 0.10) << "mean Cs " << w.cs.mean << ", std " << w.cs.std_dev;
+}
+
+TEST(WedgeQuietPressure, FortyFiveDegreesStdBelowTenPercentOfMean) {
+  const validation::WedgeNoise w = validation::measure_wedge_noise(45, 0.01, kBest);
+  EXPECT_LT(w.cs.relative, 0.10) << "mean Cs " << w.cs.mean << ", std " << w.cs.std_dev;
+}
+
+}  // namespace
+}  // namespace flotsam
