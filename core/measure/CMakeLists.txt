@@ -8,6 +8,8 @@ add_library(flotsam_measure STATIC
   hydrostatic_error.cpp
   surge_front.cpp
   interpolation.cpp
+  probe_pressure.cpp
+  wall_sensor.cpp
   wave_gauge.cpp
   wave_record.cpp
   water_height.cpp

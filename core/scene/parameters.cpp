@@ -26,6 +26,7 @@ constexpr std::string_view axis_names[] = {"x", "y", "z"};
 constexpr unsigned axis_dimensions[] = {in_both, in_both, in_3d};
 constexpr std::string_view dof_names[] = {"x", "y", "rotation"};
 constexpr std::string_view dof_3d_names[] = {"x", "y", "z", "roll", "pitch", "yaw"};
+constexpr std::string_view probe_mount_names[] = {"water", "wall"};
 constexpr std::string_view reference_names[] = {"dam_break_front", "hydrostatic_pressure", "floating_equilibrium",
                                                 "taylor_green_decay", "dam_break_3d"};
 
@@ -364,6 +365,13 @@ std::span<const Param<ProbeSpec>> probe_parameters() {
       param<&P::name>({.key = "name", .description = "unique probe name", .required = true}),
       param<&P::position>({.key = "position", .unit = "m", .description = "probe position",
                            .required = true}),
+      param<&P::on>({.key = "on",
+                     .description = "\"water\": an interior probe; \"wall\": a sensor flush in the nearest "
+                                    "tank wall (position on its face)",
+                     .choices = probe_mount_names}),
+      param<&P::diameter>({.key = "diameter", .unit = "m",
+                           .description = "sensor face diameter the wall pressure is averaged over (on = \"wall\")",
+                           .range = non_negative()}),
   };
   return params;
 }

@@ -212,11 +212,21 @@ struct GaugeSpec {
   double y = 0.0;  // 3D only, m (last: {name, x, source_location} initialisers stay 2D)
 };
 
-// [[probe]]
+// Where a probe measures (probe.on).
+enum class ProbeMount { water, wall };
+
+// [[probe]]: an interior pressure probe, or (with `on`) a pressure sensor
+// flush in a tank wall that measures the pressure on the wall's face
+// (measure/wall_sensor.hpp).
 struct ProbeSpec {
   std::string name;
   Vec3d position{0.0, 0.0, 0.0};  // m
   std::string source_location;
+  ProbeMount on = ProbeMount::water;  // an interior probe, or a sensor on the nearest tank wall
+  double diameter = 0.0;          // sensor face diameter the reading is averaged over, m (0: a point)
+  // Set by compile() for a sensor (sim/compile_waves.hpp): the unit normal of
+  // its wall face, pointing into the water.
+  Vec3d normal{0.0, 0.0, 0.0};
 };
 
 // [reference]: what the case's result is measured against (flotsam bench's

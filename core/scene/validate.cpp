@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "scene/nearest_key.hpp"
+#include "scene/tank_wall.hpp"
 #include "scene/text_format.hpp"
 
 namespace flotsam {
@@ -389,6 +390,35 @@ struct Checker {
         fail(element_path("probe", i, p.name) + ".position",
              "position " + fmt(p.position) + " is outside the tank " + tank.str());
       }
+      wall_sensor(p, i);
+    }
+  }
+
+  // A sensor (on = "wall") sits on the face of the nearest tank wall, within
+  // a spacing of it (it is put exactly on the face); a diameter belongs to a
+  // sensor, and its face must fit on the wall.
+  void wall_sensor(const ProbeSpec& p, std::size_t i) const {
+    const std::string path = element_path("probe", i, p.name);
+    if (p.on != ProbeMount::wall) {
+      if (p.diameter > 0)
+        fail(path + ".diameter", "diameter is the face of a wall sensor: it needs on = \"wall\"");
+      return;
+    }
+    const TankWallFace face = nearest_tank_wall(s, p.position);
+    if (!face.found()) fail(path + ".on", "the tank has no walls (every direction is periodic)");
+    if (face.distance > s.fluid.spacing + eps) {
+      fail(path + ".position", "a wall sensor must lie on a tank wall: position " + fmt(p.position) + " is " +
+                                   fmt(face.distance) + " m from the nearest wall (at most the spacing " +
+                                   fmt(s.fluid.spacing) + " m)");
+    }
+    // The face's extent along each axis in its plane: the sensor's rim
+    // must stay inside the tank.
+    for (std::size_t d = 0; d < dim; ++d) {
+      if (face.normal[d] != 0) continue;
+      const double r = 0.5 * p.diameter;
+      if (face.foot[d] - r < -eps || face.foot[d] + r > tank.hi[d] + eps)
+        fail(path + ".diameter", "the sensor's face (diameter " + fmt(p.diameter) + " m) reaches past the end of " +
+                                     "its wall at " + fmt(face.foot));
     }
   }
 

@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "measure/interpolation.hpp"
+#include "measure/probe_pressure.hpp"
 #include "measure/wave_gauge.hpp"
 #include "scene/case_file.hpp"
 #include "sim/simulation.hpp"
@@ -355,14 +356,8 @@ struct Session::Impl {
     st.recording = false;
   }
 
-  // Pressure at each probe (measure/interpolation.hpp, as probes.csv), Pa
-  std::vector<double> probe_pressures(const Snapshot& snap) const {
-    const Model& m = sim->model;
-    if (m.probes.empty()) return {};
-    std::vector<std::array<double, 3>> points;  // z: 0 and ignored in 2D
-    for (const ProbeSpec& p : m.probes) points.push_back(p.position);
-    return interpolate_pressure_xyz(snap, points, {m.kernel, m.smoothing_length, m.particle_mass});
-  }
+  // Pressure at each probe (measure/probe_pressure.hpp, as probes.csv), Pa
+  std::vector<double> probe_pressures(const Snapshot& snap) const { return flotsam::probe_pressures(sim->model, snap); }
 
   // Free-surface height at each gauge (measure/wave_gauge.hpp), m
   std::vector<double> gauge_heights(const Snapshot& snap) const {

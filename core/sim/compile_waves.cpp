@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "scene/tank_wall.hpp"
+
 namespace flotsam {
 
 namespace {
@@ -98,6 +100,15 @@ void place_probes(const Scene& scene, Model& m) {
   }
   for (const ProbeSpec& spec : scene.probes) {
     ProbeSpec probe = spec;
+    if (spec.on == ProbeMount::wall) {
+      // A sensor stays where it was placed, put exactly on its wall's face
+      // (validate.cpp: within a spacing of it), and keeps the face's normal.
+      const TankWallFace face = nearest_tank_wall(scene, spec.position);
+      probe.position = face.foot;
+      probe.normal = face.normal;
+      m.probes.push_back(probe);
+      continue;
+    }
     double& x = probe.position[0];
     double& v = probe.position[up];  // height above the floor
     std::vector<std::string> moved_from;

@@ -1,5 +1,5 @@
 // compile() for the wave flume: the beach as a fixed sloping wall of boundary
-// particles, and pressure probes placed away from the walls.
+// particles, and pressure probes placed away from the walls (sensors on them).
 #pragma once
 
 #include "scene/scene.hpp"
@@ -30,7 +30,10 @@ double beach_height(const Scene& scene, double x);
 // is periodic), the beach or a paddle's face at its furthest stroke is moved
 // straight away from it (along the wall's normal) to a support's distance,
 // with a warning in m.warnings naming the probe. Needs m.support_radius and
-// the paddles in m.bodies.
+// the paddles in m.bodies. A sensor (on = "wall") is not moved off its wall:
+// it is put on the face of the nearest tank wall (scene/tank_wall.hpp) at
+// the foot of its position, with the face's normal into the water in
+// ProbeSpec::normal.
 void place_probes(const Scene& scene, Model& m);
 
 }  // namespace flotsam

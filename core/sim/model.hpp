@@ -94,7 +94,7 @@ struct Model {
   };
   std::vector<DampingZone> damping_zones;
   std::vector<GaugeSpec> gauges;     // wave gauges (measured at output times)
-  std::vector<ProbeSpec> probes;     // pressure probes, moved off the walls (sim/compile_waves.hpp)
+  std::vector<ProbeSpec> probes;     // pressure probes, moved off the walls; sensors on them (sim/compile_waves.hpp)
   double still_water_depth = 0.0;    // m: the top of the sampled still water (tank.water_depth rounded
                                      // down to whole lattice rows), the depth paddles make waves in
   double still_water_surface = 0.0;  // m: where that water's surface stands at t = 0, compressed at rest

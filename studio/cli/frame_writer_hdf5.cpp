@@ -3,7 +3,7 @@
 #include <utility>
 
 #include "gauges_csv.hpp"
-#include "probes_csv.hpp"
+#include "measure/probe_pressure.hpp"
 #include "record/reader.hpp"
 #include "sim/simulation.hpp"
 

@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "frame_writer_resume.hpp"
-#include "measure/interpolation.hpp"
+#include "measure/probe_pressure.hpp"
 
 namespace flotsam::cli {
 
@@ -21,14 +21,6 @@ ProbesCsvWriter::ProbesCsvWriter(const std::filesystem::path& out_dir, const Mod
   if (!out_) throw std::runtime_error("cannot write " + path_.string());
   out_.precision(9);
   out_.flush();
-}
-
-std::vector<double> probe_pressures(const Model& model, const Snapshot& frame) {
-  const InterpolationOptions options{model.kernel, model.smoothing_length, model.particle_mass};
-  // (x, y, z): z is 0 in 2D and ignored for a 2D frame
-  std::vector<std::array<double, 3>> points;
-  for (const ProbeSpec& p : model.probes) points.push_back(p.position);
-  return interpolate_pressure_xyz(frame, points, options);
 }
 
 void ProbesCsvWriter::write(const Snapshot& frame) {

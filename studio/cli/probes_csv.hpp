@@ -1,8 +1,10 @@
 // probes.csv (design.md): time,probe,x,y,pressure (3D: time,probe,x,y,z,pressure),
-// one row per probe per output frame; pressure (Pa) at the probe by the kernel-sum (Shepard)
-// corrected interpolation of measure/interpolation.hpp, "nan" where no water
-// is within a kernel support (the probe is in the air). x, y (, z): where the probe
-// is measured, after compile() moved it off a wall (model.probes).
+// one row per probe per output frame; pressure (Pa) as measure/probe_pressure.hpp
+// reads it (interior probes: the kernel-sum (Shepard) corrected interpolation;
+// wall sensors: the pressure on their face), "nan" where no water is within a
+// kernel support (the probe is in the air). x, y (, z): where the probe is
+// measured, after compile() moved an interior probe off a wall or put a
+// sensor on its wall's face (model.probes).
 // Flushed after every frame. Not written when the case has no probes.
 #pragma once
 
@@ -28,9 +30,5 @@ class ProbesCsvWriter final : public FrameWriter {
   std::ofstream out_;
   std::size_t frames_ = 0;
 };
-
-// Pressure at each of the model's probes in a frame, Pa (NaN: no water
-// within a kernel support); probes.csv and run.h5 write these numbers.
-std::vector<double> probe_pressures(const Model& model, const Snapshot& frame);
 
 }  // namespace flotsam::cli
