@@ -414,7 +414,7 @@ struct Checker {
     // The face's extent along each axis in its plane: the sensor's rim
     // must stay inside the tank.
     for (std::size_t d = 0; d < dim; ++d) {
-      if (face.normal[d] != 0) continue;
+      if (face.normal[d] != 0 || s.tank.periodic[d]) continue;  // a periodic face has no end
       const double r = 0.5 * p.diameter;
       if (face.foot[d] - r < -eps || face.foot[d] + r > tank.hi[d] + eps)
         fail(path + ".diameter", "the sensor's face (diameter " + fmt(p.diameter) + " m) reaches past the end of " +

@@ -134,6 +134,8 @@ std::vector<std::string> scene_differences(const Scene& a, const Scene& b) {
   d.list("probes", a.probes, b.probes, [&](const std::string& n, const ProbeSpec& x, const ProbeSpec& y) {
     d.field(n + ".name", x.name, y.name);
     d.field(n + ".position", x.position, y.position);
+    d.field(n + ".on", static_cast<int>(x.on), static_cast<int>(y.on));
+    d.field(n + ".diameter", x.diameter, y.diameter);
   });
   return d.out;
 }

@@ -120,6 +120,12 @@ x = 1.5
 name = "p1"
 position = [1.0, 0.5]
 
+[[probe]]
+name = "s1"
+position = [3.0, 0.0]
+on = "wall"
+diameter = 0.004
+
 [reference]
 kind = "hydrostatic_pressure"
 )";

@@ -385,6 +385,37 @@ TEST(SceneErrors, GaugesAndProbesInsideTank) {
   }
 }
 
+// Wall sensors (on = "wall"): on a wall's face (within a spacing), a
+// diameter only for a sensor and one that fits on its wall, `on` one of its names.
+TEST(SceneErrors, WallSensorsOnAWall) {
+  {
+    const CaseError e = load_error(with_minimal("[[probe]]\nname = \"s\"\nposition = [1.0, 0.5]\non = \"wall\"\n"));
+    expect_at(e, 10, 12, "probe.s.position");
+    EXPECT_TRUE(contains(e.message, "a wall sensor must lie on a tank wall")) << e.what();
+  }
+  {
+    const CaseError e = load_error(with_minimal("[[probe]]\nname = \"p\"\nposition = [1.0, 0.5]\ndiameter = 0.01\n"));
+    expect_at(e, 11, 12, "probe.p.diameter");
+    EXPECT_EQ(e.message, "diameter is the face of a wall sensor: it needs on = \"wall\"");
+  }
+  {
+    const CaseError e = load_error(
+        with_minimal("[[probe]]\nname = \"s\"\nposition = [2.0, 0.005]\non = \"wall\"\ndiameter = 0.02\n"));
+    expect_at(e, 12, 12, "probe.s.diameter");
+    EXPECT_TRUE(contains(e.message, "reaches past the end of its wall")) << e.what();
+  }
+  {
+    const CaseError e = load_error(with_minimal("[[probe]]\nname = \"s\"\nposition = [2.0, 0.5]\non = \"floor\"\n"));
+    expect_at(e, 11, 6, "probe.s.on");
+    EXPECT_TRUE(contains(e.message, "water")) << e.what();
+  }
+  {
+    const CaseError e = load_error(
+        with_minimal("[[probe]]\nname = \"s\"\nposition = [2.0, 0.5]\non = \"wall\"\ndiameter = -1\n"));
+    expect_at(e, 12, 12, "probe.s.diameter");
+  }
+}
+
 TEST(SceneErrors, WaveMakersAndBeachAlongTheTank) {
   {
     const CaseError e = load_error(with_minimal("[[paddle]]\nx = -0.1\nwave_height = 0.1\nperiod = 1\n"));

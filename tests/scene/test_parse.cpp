@@ -107,7 +107,10 @@ TEST(SceneParse, EveryKeyReachesItsField) {
   ASSERT_EQ(s.gauges.size(), 1u);
   EXPECT_EQ(s.gauges[0].name, "g1");
   EXPECT_EQ(s.gauges[0].x, 1.5);
-  ASSERT_EQ(s.probes.size(), 1u);
+  ASSERT_EQ(s.probes.size(), 2u);
+  EXPECT_EQ(s.probes[1].on, ProbeMount::wall);
+  EXPECT_EQ(s.probes[1].diameter, 0.004);
+  EXPECT_EQ(s.probes[0].on, ProbeMount::water);
   EXPECT_EQ(s.probes[0].name, "p1");
   EXPECT_EQ(s.probes[0].position, (Vec3d{1.0, 0.5, 0.0}));
   EXPECT_EQ(s.probes[0].source_location, "every.toml:96:1");

@@ -281,3 +281,53 @@ TEST(Madsen1971, PaddleMovesWithTheSecondHarmonic) {
 
 }  // namespace
 }  // namespace flotsam
+
+namespace flotsam {
+namespace {
+
+// Wall sensors (on = "wall") are not moved off their walls: one placed on a
+// wall's face stays exactly there (a corner one too), one placed within a
+// spacing of it is put on the face at its foot; each gets the face's normal
+// into the water, and none warns. Interior probes are still moved.
+ProbeSpec sensor(std::string name, Vec3d at, double diameter = 0.0) {
+  ProbeSpec p{std::move(name), at, ""};
+  p.on = ProbeMount::wall;
+  p.diameter = diameter;
+  return p;
+}
+
+TEST(WallSensors, StayWhereTheyWerePlacedOnTheirWall) {
+  Scene s = flume();
+  s.probes = {sensor("far", {4.0, 0.003}), sensor("near", {0.0, 0.6}, 0.02), sensor("floor", {2.0, 0.0}),
+              sensor("close", {3.99, 0.3}), {"interior", {0.02, 0.5}, ""}};
+  const Compiled c = compile(s);
+  ASSERT_EQ(c.model.probes.size(), 5u);
+  EXPECT_EQ(c.model.probes[0].position, (Vec3d{4.0, 0.003, 0.0}));
+  EXPECT_EQ(c.model.probes[0].normal, (Vec3d{-1.0, 0.0, 0.0}));
+  EXPECT_EQ(c.model.probes[1].position, (Vec3d{0.0, 0.6, 0.0}));
+  EXPECT_EQ(c.model.probes[1].normal, (Vec3d{1.0, 0.0, 0.0}));
+  EXPECT_EQ(c.model.probes[1].diameter, 0.02);
+  EXPECT_EQ(c.model.probes[2].position, (Vec3d{2.0, 0.0, 0.0}));
+  EXPECT_EQ(c.model.probes[2].normal, (Vec3d{0.0, 1.0, 0.0}));
+  EXPECT_EQ(c.model.probes[3].position, (Vec3d{4.0, 0.3, 0.0}));
+  EXPECT_NEAR(c.model.probes[4].position[0], c.model.support_radius, 1e-12);
+  std::size_t warned = 0;
+  for (const std::string& w : c.model.warnings) warned += w.find("probe '") != std::string::npos;
+  EXPECT_EQ(warned, 1u);  // the interior probe only
+}
+
+TEST(WallSensors3d, StayWhereTheyWerePlacedOnTheirWall) {
+  Scene s = flume_3d();
+  s.probes = {sensor("side", {0.5, 0.4, 0.2}), sensor("end", {2.0, 0.1, 0.003}), sensor("floor", {1.0, 0.2, 0.0})};
+  const Compiled c = compile(s);
+  ASSERT_EQ(c.model.probes.size(), 3u);
+  EXPECT_EQ(c.model.probes[0].position, (Vec3d{0.5, 0.4, 0.2}));
+  EXPECT_EQ(c.model.probes[0].normal, (Vec3d{0.0, -1.0, 0.0}));
+  EXPECT_EQ(c.model.probes[1].position, (Vec3d{2.0, 0.1, 0.003}));
+  EXPECT_EQ(c.model.probes[1].normal, (Vec3d{-1.0, 0.0, 0.0}));
+  EXPECT_EQ(c.model.probes[2].position, (Vec3d{1.0, 0.2, 0.0}));
+  EXPECT_EQ(c.model.probes[2].normal, (Vec3d{0.0, 0.0, 1.0}));
+}
+
+}  // namespace
+}  // namespace flotsam
