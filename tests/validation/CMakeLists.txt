@@ -107,3 +107,12 @@ flotsam_add_test(dam_break_3d_validation_long_tests
   LABELS long)
 target_compile_definitions(dam_break_3d_validation_long_tests PRIVATE
   FLOTSAM_VALIDATION_OUT="${PROJECT_BINARY_DIR}/validation")
+
+# Lobovsky et al. 2014 dam break (issue 17): wall sensor 1 and the water
+# levels H1-H4 against the experiment at dx 0.01 (cases/dam-break-lobovsky.toml).
+flotsam_add_test(lobovsky_validation_tests
+  SOURCES validation_support.cpp lobovsky_support.cpp lobovsky_test.cpp
+  LIBS flotsam_measure flotsam_scene
+  LABELS validation)
+target_compile_definitions(lobovsky_validation_tests PRIVATE
+  FLOTSAM_VALIDATION_OUT="${PROJECT_BINARY_DIR}/validation")

@@ -1,7 +1,8 @@
 // Hydrostatic tank (cases/hydrostatic.toml, and in 3D cases/hydrostatic-3d.toml): after settling, the pressure on
 // the centre line is within 2% of rho g (H - y) below the top 3 dx, and the
 // particles are still: mean speed below 1e-3 sqrt(g H). The error is
-// measure/hydrostatic_error.hpp's (flotsam bench reports the same).
+// measure/hydrostatic_error.hpp's (flotsam bench reports the same). The
+// cases' wall sensors (on = "wall") read rho g (H - y) within 2% too.
 //
 // H is the level the water actually stands at: its volume sum(m / rho_i)
 // over the tank width. The water is weakly compressible (c0 = 44 m/s here),
@@ -18,6 +19,7 @@
 
 #include "measure/energy.hpp"
 #include "measure/hydrostatic_error.hpp"
+#include "measure/probe_pressure.hpp"
 #include "validation_support.hpp"
 
 namespace flotsam {
@@ -45,9 +47,15 @@ void check_hydrostatic(const std::string& name, int dimension, double width, dou
                               .fluid = {rho, g, c.model.eos_stiffness, c.model.eos_gamma},
                               .interpolation = {c.model.kernel, c.model.smoothing_length, c.model.particle_mass}});
   double last_speed = 0.0;
+  // The wall sensors' (on = "wall") readings over the same samples.
+  std::vector<double> sensor_sum(c.model.probes.size(), 0.0);
+  int sensor_samples = 0;
   validation::run_to(c, hydrostatic_sample_times(c.model.end_time), [&](double, const Snapshot& s) {
     profile.add(s);
     last_speed = fluid_mean_speed(s);
+    const std::vector<double> p = probe_pressures(c.model, s);
+    for (std::size_t k = 0; k < p.size(); ++k) sensor_sum[k] += p[k];
+    ++sensor_samples;
   });
   const HydrostaticResult r = profile.result();
   const double H = r.level;
@@ -65,6 +73,22 @@ void check_hydrostatic(const std::string& name, int dimension, double width, dou
               name.c_str(), H, H0, 100 * r.worst, r.rows.size(), last_speed, limit);
   ASSERT_GE(r.rows.size(), 8u);
   EXPECT_LT(r.worst, 0.02);
+
+  // Issue 17: a sensor on a tank wall reads rho g (depth) below the level the
+  // water stands at, within the profile's 2% (a sensor on the floor: the
+  // whole depth).
+  const std::size_t up = static_cast<std::size_t>(dimension - 1);
+  std::size_t sensors = 0;
+  for (std::size_t k = 0; k < c.model.probes.size(); ++k) {
+    const ProbeSpec& p = c.model.probes[k];
+    if (p.on != ProbeMount::wall) continue;
+    ++sensors;
+    const double mean = sensor_sum[k] / sensor_samples, exact = rho * g * (H - p.position[up]);
+    std::printf("%s: sensor %s (diameter %.3g m) %.1f Pa, rho g (H - %.3f) = %.1f Pa, error %+.2f%%\n", name.c_str(),
+                p.name.c_str(), p.diameter, mean, p.position[up], exact, 100 * (mean - exact) / exact);
+    EXPECT_NEAR(mean, exact, 0.02 * exact) << p.name;
+  }
+  EXPECT_EQ(sensors, 3u);
   EXPECT_LT(last_speed, limit);
 }
 
