@@ -1,0 +1,30 @@
+// Lobovsky et al. 2014 dam break at dx 0.005 (H / dx = 60), every criterion
+// of issue 17: sensor 1's first impact within 2% in time, its plateau mean
+// (T in [3.25, 5.5]) within 10%, and the water levels H1-H4 within 10% of H
+// up to T = 6. Label long: the water levels are not met (docs/validation.md).
+// The water levels at the CI spacing dx 0.0075 are asserted here too.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lobovsky_support.hpp"
+
+namespace flotsam {
+namespace {
+
+void expect_levels(const validation::LobovskyResult& r) {
+  for (int k = 0; k < 4; ++k) EXPECT_LE(r.level_error[k], 0.10) << "H" << k + 1 << " at T = " << r.level_error_at[k];
+}
+
+TEST(LobovskyLong, SensorOneAndWaterLevelsAtDx0005) {
+  const validation::LobovskyResult r = validation::run_lobovsky(0.005, "long");
+  ASSERT_FALSE(r.T.empty());
+  EXPECT_LE(std::abs(r.impact - r.impact_ref) / r.impact_ref, 0.02) << "impact T " << r.impact;
+  EXPECT_LE(std::abs(r.plateau - r.plateau_ref) / r.plateau_ref, 0.10) << "plateau " << r.plateau;
+  expect_levels(r);
+}
+
+TEST(LobovskyLong, WaterLevelsAtTheCiSpacing) { expect_levels(validation::run_lobovsky(0.0075, "ci_levels")); }
+
+}  // namespace
+}  // namespace flotsam
