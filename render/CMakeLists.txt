@@ -6,13 +6,16 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
 
 add_library(flotsam_render STATIC
+  camera.cpp
   colormap.cpp
   field_splat.cpp
   overlay_shapes.cpp
   font5x7.cpp
   frame_style.cpp
   png_io.cpp
+  gl_program.cpp
   renderer.cpp
+  scene_3d.cpp
   offscreen_context.cpp)
 target_include_directories(flotsam_render PUBLIC ${PROJECT_SOURCE_DIR}/render ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(flotsam_render

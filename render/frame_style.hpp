@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "camera.hpp"
 #include "colormap.hpp"
 
 namespace flotsam::render {
@@ -85,6 +86,15 @@ struct FrameStyle {
   double vector_speed = 0.0;       // m/s drawn one pitch long (0: per frame, the fastest arrow rounded up to 1, 2, 5 x 10^k)
   bool outlines = true;            // draw `overlay` (bodies, paddles, moorings, gauges)
   SceneOverlay overlay;
+
+  // 3D runs (dimension 3): the particles as lit spheres seen through `camera`
+  // (unset parts framed on the tank), the tank's walls as its box: the faces
+  // behind the water filled, every edge drawn (render/scene_3d.hpp). world_min,
+  // world_max, smooth, vectors and the 2D overlay do not apply.
+  int dimension = 2;
+  Camera camera;
+  Vec3 tank_min{0.0, 0.0, 0.0};  // m: the tank's inside, walls at its faces (open top)
+  Vec3 tank_max{1.0, 1.0, 1.0};
 };
 
 }  // namespace flotsam::render

@@ -10,6 +10,8 @@
 
 #include "field_splat.hpp"
 #include "font5x7.hpp"
+#include "gl_program.hpp"
+#include "scene_3d.hpp"
 #include "overlay_shapes.hpp"
 
 namespace flotsam::render {
@@ -99,45 +101,6 @@ void main() {
 }
 )";
 
-GLuint compile_shader(GLenum type, const char* source) {
-  const GLuint s = glCreateShader(type);
-  glShaderSource(s, 1, &source, nullptr);
-  glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    std::string log(1024, '\0');
-    glGetShaderInfoLog(s, static_cast<GLsizei>(log.size()), nullptr, log.data());
-    glDeleteShader(s);
-    throw std::runtime_error("renderer: shader does not compile: " + log);
-  }
-  return s;
-}
-
-GLuint link_program(const char* vs, const char* fs) {
-  const GLuint v = compile_shader(GL_VERTEX_SHADER, vs);
-  const GLuint f = compile_shader(GL_FRAGMENT_SHADER, fs);
-  const GLuint p = glCreateProgram();
-  glAttachShader(p, v);
-  glAttachShader(p, f);
-  glLinkProgram(p);
-  glDeleteShader(v);
-  glDeleteShader(f);
-  GLint ok = 0;
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    std::string log(1024, '\0');
-    glGetProgramInfoLog(p, static_cast<GLsizei>(log.size()), nullptr, log.data());
-    glDeleteProgram(p);
-    throw std::runtime_error("renderer: shaders do not link: " + log);
-  }
-  return p;
-}
-
-std::array<float, 3> unit(Rgb c) {
-  return {static_cast<float>(c.r) / 255.0f, static_cast<float>(c.g) / 255.0f, static_cast<float>(c.b) / 255.0f};
-}
-
 using QuadBatch = TriangleBatch;
 
 // Glyph quads of `text` at pixel (x, y) (top left), uv in font-atlas texels
@@ -212,6 +175,7 @@ struct Renderer::Impl {
   std::vector<float> particles;       // scratch: x, y, value, kind per particle
   std::vector<std::uint8_t> readback; // scratch: RGBA rows bottom first
   std::vector<std::uint8_t> field_rgba; // scratch: the smooth field, RGBA rows bottom first
+  std::unique_ptr<Scene3dPass> scene_3d;  // made at the first 3D frame
 
   ~Impl() {
     glDeleteFramebuffers(1, &fbo);
@@ -239,6 +203,95 @@ struct Renderer::Impl {
     glBindBuffer(GL_ARRAY_BUFFER, overlay_vbo);
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(b.v.size() * sizeof(float)), b.v.data(), GL_STREAM_DRAW);
     glDrawArrays(GL_TRIANGLES, 0, b.vertices());
+  }
+
+  // The 2D plot: particles (or the smooth field), then gauges, moorings,
+  // outlines and arrows; gauge names go into `text`. The arrows' speed, m/s.
+  double draw_plot_2d(const Snapshot& frame, QuadBatch& text) {
+    Impl& m = *this;
+    const FrameStyle& st = m.style;
+    const FrameLayout& l = m.layout;
+    const int w = st.width, h = st.height;
+    const std::array<double, 2> range = st.ranges.of(st.field);
+    // Particles: world -> NDC, discs of one spacing across, inside the plot area
+    m.particles.clear();
+    m.particles.reserve(frame.size() * 4);
+    for (std::size_t i = 0; i < frame.size(); ++i) {
+      if (!std::isfinite(frame.x[i]) || !std::isfinite(frame.y[i])) continue;
+      float value = 0.0f;
+      switch (st.field) {
+        case Field::velocity: value = std::sqrt(frame.vx[i] * frame.vx[i] + frame.vy[i] * frame.vy[i]); break;
+        case Field::pressure: value = frame.pressure[i]; break;
+        case Field::density: value = frame.density[i]; break;
+      }
+      float kind = static_cast<float>(std::min<int>(frame.kind[i], 2));
+      if (frame.kind[i] == 0 && !std::isfinite(value)) kind = 3.0f;
+      if (st.smooth && frame.kind[i] == 0 && std::isfinite(value)) continue;  // drawn as the smooth field
+      m.particles.insert(m.particles.end(), {frame.x[i], frame.y[i], std::isfinite(value) ? value : 0.0f, kind});
+    }
+    const double ppm = l.pixels_per_metre;
+    // pixel_x = origin_x + (x - x0) ppm; ndc = pixel / w * 2 - 1 (y flipped)
+    const double sx = 2.0 * ppm / w, sy = 2.0 * ppm / h;
+    const double ox = 2.0 * (l.origin[0] - st.world_min[0] * ppm) / w - 1.0;
+    const double oy = 1.0 - 2.0 * (l.origin[1] + st.world_min[1] * ppm) / h;
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(l.plot[0], h - l.plot[3], l.plot[2] - l.plot[0], l.plot[3] - l.plot[1]);
+    glUseProgram(m.overlay_program);
+    glUniform2f(m.loc(m.overlay_program, "u_viewport"), static_cast<float>(w), static_cast<float>(h));
+    glUniform1i(m.loc(m.overlay_program, "u_lut"), 0);
+    glUniform1i(m.loc(m.overlay_program, "u_font"), 1);
+    glUniform1i(m.loc(m.overlay_program, "u_field"), 2);
+    if (st.smooth) {
+      m.smooth_field(frame, range);
+      QuadBatch quad;
+      quad.rect(l.plot[0], l.plot[1], l.plot[2], l.plot[3]);
+      m.draw_overlay(quad, 3, kTextColor);
+    }
+    glUseProgram(m.particle_program);
+    glUniform2f(m.loc(m.particle_program, "u_scale"), static_cast<float>(sx), static_cast<float>(sy));
+    glUniform2f(m.loc(m.particle_program, "u_offset"), static_cast<float>(ox), static_cast<float>(oy));
+    glUniform1f(m.loc(m.particle_program, "u_point_size"),
+                static_cast<float>(std::max(1.0, kDiscScale * st.spacing * ppm)));
+    glUniform2f(m.loc(m.particle_program, "u_range"), static_cast<float>(range[0]), static_cast<float>(range[1]));
+    const auto wall = unit(kWallColor), body = unit(kBodyColor), bad = unit(kInvalidColor);
+    glUniform3f(m.loc(m.particle_program, "u_wall"), wall[0], wall[1], wall[2]);
+    glUniform3f(m.loc(m.particle_program, "u_body"), body[0], body[1], body[2]);
+    glUniform3f(m.loc(m.particle_program, "u_invalid"), bad[0], bad[1], bad[2]);
+    glUniform1i(m.loc(m.particle_program, "u_lut"), 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, m.lut_tex);
+    glBindVertexArray(m.particle_vao);
+    glBindBuffer(GL_ARRAY_BUFFER, m.particle_vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.particles.size() * sizeof(float)),
+                 m.particles.data(), GL_STREAM_DRAW);
+    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(m.particles.size() / 4));
+
+    // Over the particles, inside the plot: gauges, moorings, outlines, arrows
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, m.font_tex);
+    glActiveTexture(GL_TEXTURE0);
+    const int s = l.text_scale;
+    if (st.outlines) {
+      QuadBatch gauges, moorings, bodies, paddles;
+      add_gauges(gauges, st, l);
+      for (const GaugeLine& g : st.overlay.gauges)
+        add_text(text, g.name, static_cast<int>(to_pixel(st, l, {g.x, 0.0})[0]) + 3 * s, l.plot[1] + 2 * s, s);
+      add_moorings(moorings, frame, st, l);
+      add_body_outlines(bodies, paddles, frame, st, l);
+      m.draw_overlay(gauges, 0, kGaugeColor);
+      m.draw_overlay(moorings, 0, kMooringColor);
+      m.draw_overlay(bodies, 0, kOutlineColor);
+      m.draw_overlay(paddles, 0, kPaddleColor);
+    }
+    double arrow_speed = 0.0;
+    const Rgb arrow_color = field_color_map(st.field) == ColorMap::viridis ? kArrowLightColor : kArrowDarkColor;
+    if (st.vectors) {
+      QuadBatch arrows;
+      arrow_speed = add_velocity_arrows(arrows, frame, st, l);
+      m.draw_overlay(arrows, 0, arrow_color);
+    }
+    glDisable(GL_SCISSOR_TEST);
+    return arrow_speed;
   }
 
   // The smooth field into field_rgba (the plot area; alpha 0 outside the water)
@@ -414,85 +467,25 @@ void Renderer::draw(const Snapshot& frame) {
   glClearColor(bg[0], bg[1], bg[2], 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
 
-  // Particles: world -> NDC, discs of one spacing across, inside the plot area
-  m.particles.clear();
-  m.particles.reserve(frame.size() * 4);
-  for (std::size_t i = 0; i < frame.size(); ++i) {
-    if (!std::isfinite(frame.x[i]) || !std::isfinite(frame.y[i])) continue;
-    float value = 0.0f;
-    switch (st.field) {
-      case Field::velocity: value = std::sqrt(frame.vx[i] * frame.vx[i] + frame.vy[i] * frame.vy[i]); break;
-      case Field::pressure: value = frame.pressure[i]; break;
-      case Field::density: value = frame.density[i]; break;
-    }
-    float kind = static_cast<float>(std::min<int>(frame.kind[i], 2));
-    if (frame.kind[i] == 0 && !std::isfinite(value)) kind = 3.0f;
-    if (st.smooth && frame.kind[i] == 0 && std::isfinite(value)) continue;  // drawn as the smooth field
-    m.particles.insert(m.particles.end(), {frame.x[i], frame.y[i], std::isfinite(value) ? value : 0.0f, kind});
+  // The plot: 3D, the scene through the camera; 2D, particles and layers
+  const int s = l.text_scale;
+  QuadBatch text;
+  double arrow_speed = 0.0;
+  if (st.dimension == 3) {
+    if (!m.scene_3d) m.scene_3d = std::make_unique<Scene3dPass>();
+    m.scene_3d->draw(frame, st, l, m.fbo, m.lut_tex);
+  } else {
+    arrow_speed = m.draw_plot_2d(frame, text);
   }
-  const double ppm = l.pixels_per_metre;
-  // pixel_x = origin_x + (x - x0) ppm; ndc = pixel / w * 2 - 1 (y flipped)
-  const double sx = 2.0 * ppm / w, sy = 2.0 * ppm / h;
-  const double ox = 2.0 * (l.origin[0] - st.world_min[0] * ppm) / w - 1.0;
-  const double oy = 1.0 - 2.0 * (l.origin[1] + st.world_min[1] * ppm) / h;
-  glEnable(GL_SCISSOR_TEST);
-  glScissor(l.plot[0], h - l.plot[3], l.plot[2] - l.plot[0], l.plot[3] - l.plot[1]);
   glUseProgram(m.overlay_program);
   glUniform2f(m.loc(m.overlay_program, "u_viewport"), static_cast<float>(w), static_cast<float>(h));
   glUniform1i(m.loc(m.overlay_program, "u_lut"), 0);
   glUniform1i(m.loc(m.overlay_program, "u_font"), 1);
   glUniform1i(m.loc(m.overlay_program, "u_field"), 2);
-  if (st.smooth) {
-    m.smooth_field(frame, range);
-    QuadBatch quad;
-    quad.rect(l.plot[0], l.plot[1], l.plot[2], l.plot[3]);
-    m.draw_overlay(quad, 3, kTextColor);
-  }
-  glUseProgram(m.particle_program);
-  glUniform2f(m.loc(m.particle_program, "u_scale"), static_cast<float>(sx), static_cast<float>(sy));
-  glUniform2f(m.loc(m.particle_program, "u_offset"), static_cast<float>(ox), static_cast<float>(oy));
-  glUniform1f(m.loc(m.particle_program, "u_point_size"),
-              static_cast<float>(std::max(1.0, kDiscScale * st.spacing * ppm)));
-  glUniform2f(m.loc(m.particle_program, "u_range"), static_cast<float>(range[0]), static_cast<float>(range[1]));
-  const auto wall = unit(kWallColor), body = unit(kBodyColor), bad = unit(kInvalidColor);
-  glUniform3f(m.loc(m.particle_program, "u_wall"), wall[0], wall[1], wall[2]);
-  glUniform3f(m.loc(m.particle_program, "u_body"), body[0], body[1], body[2]);
-  glUniform3f(m.loc(m.particle_program, "u_invalid"), bad[0], bad[1], bad[2]);
-  glUniform1i(m.loc(m.particle_program, "u_lut"), 0);
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, m.lut_tex);
-  glBindVertexArray(m.particle_vao);
-  glBindBuffer(GL_ARRAY_BUFFER, m.particle_vbo);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.particles.size() * sizeof(float)),
-               m.particles.data(), GL_STREAM_DRAW);
-  glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(m.particles.size() / 4));
-
-  // Over the particles, inside the plot: gauges, moorings, outlines, arrows
   glActiveTexture(GL_TEXTURE1);
   glBindTexture(GL_TEXTURE_2D, m.font_tex);
   glActiveTexture(GL_TEXTURE0);
-  const int s = l.text_scale;
-  QuadBatch text;
-  if (st.outlines) {
-    QuadBatch gauges, moorings, bodies, paddles;
-    add_gauges(gauges, st, l);
-    for (const GaugeLine& g : st.overlay.gauges)
-      add_text(text, g.name, static_cast<int>(to_pixel(st, l, {g.x, 0.0})[0]) + 3 * s, l.plot[1] + 2 * s, s);
-    add_moorings(moorings, frame, st, l);
-    add_body_outlines(bodies, paddles, frame, st, l);
-    m.draw_overlay(gauges, 0, kGaugeColor);
-    m.draw_overlay(moorings, 0, kMooringColor);
-    m.draw_overlay(bodies, 0, kOutlineColor);
-    m.draw_overlay(paddles, 0, kPaddleColor);
-  }
-  double arrow_speed = 0.0;
-  const Rgb arrow_color = field_color_map(st.field) == ColorMap::viridis ? kArrowLightColor : kArrowDarkColor;
-  if (st.vectors) {
-    QuadBatch arrows;
-    arrow_speed = add_velocity_arrows(arrows, frame, st, l);
-    m.draw_overlay(arrows, 0, arrow_color);
-  }
-  glDisable(GL_SCISSOR_TEST);
+  glBindTexture(GL_TEXTURE_2D, m.lut_tex);
 
   // Overlay: colour bar, its frame and ticks, labels, title line
   const auto& cb = l.color_bar;

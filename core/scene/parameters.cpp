@@ -28,6 +28,7 @@ constexpr std::string_view dof_names[] = {"x", "y", "rotation"};
 constexpr std::string_view dof_3d_names[] = {"x", "y", "z", "roll", "pitch", "yaw"};
 constexpr std::string_view reference_names[] = {"dam_break_front", "hydrostatic_pressure", "floating_equilibrium",
                                                 "taylor_green_decay", "dam_break_3d"};
+constexpr std::string_view projection_names[] = {"perspective", "orthographic"};
 
 }  // namespace
 
@@ -364,6 +365,29 @@ std::span<const Param<ProbeSpec>> probe_parameters() {
       param<&P::name>({.key = "name", .description = "unique probe name", .required = true}),
       param<&P::position>({.key = "position", .unit = "m", .description = "probe position",
                            .required = true}),
+  };
+  return params;
+}
+
+// [view] (3D only: a 2D picture shows the tank's rectangle)
+std::span<const Param<ViewSpec>> view_parameters() {
+  using V = ViewSpec;
+  static constexpr std::string_view hint = "a 2D case's pictures show the whole tank; [view] is for 3D cases";
+  static constexpr Param<V> params[] = {
+      param<&V::projection>({.key = "projection", .description = "perspective or orthographic (parallel) projection",
+                             .choices = projection_names, .dimensions = in_3d, .dimension_hint = hint}),
+      param<&V::position>({.key = "position", .unit = "m",
+                           .description = "the camera's eye (default: front left above, the tank framed)",
+                           .dimensions = in_3d, .dimension_hint = hint}),
+      param<&V::target>({.key = "target", .unit = "m", .description = "the point looked at (default: the tank's centre)",
+                         .dimensions = in_3d, .dimension_hint = hint}),
+      param<&V::up>({.key = "up", .description = "the direction that is up in the picture",
+                     .dimensions = in_3d, .dimension_hint = hint}),
+      param<&V::fov_deg>({.key = "fov_deg", .unit = "deg", .description = "perspective: vertical field of view",
+                          .range = open(0.0, 170.0), .dimensions = in_3d, .dimension_hint = hint}),
+      param<&V::height>({.key = "height", .unit = "m",
+                         .description = "orthographic: the height the picture shows (default: the tank framed)",
+                         .range = positive(), .dimensions = in_3d, .dimension_hint = hint}),
   };
   return params;
 }

@@ -252,6 +252,7 @@ std::span<const Param<BeachSpec>> beach_parameters();
 std::span<const Param<GaugeSpec>> gauge_parameters();
 std::span<const Param<ProbeSpec>> probe_parameters();
 std::span<const Param<ReferenceSpec>> reference_parameters();
+std::span<const Param<ViewSpec>> view_parameters();
 
 // A case-file table: [name] (single or optional) or [[name]] (array).
 enum class TableForm { single, optional, array };
@@ -279,6 +280,7 @@ void for_each_table(Scene& s, Visitor&& visit) {
   visit(TableInfo{"gauge", "wave gauges"}, s.gauges, gauge_parameters());
   visit(TableInfo{"probe", "pressure probes"}, s.probes, probe_parameters());
   visit(TableInfo{"reference", "what the case's error is measured against"}, s.reference, reference_parameters());
+  visit(TableInfo{"view", "the camera of the run's pictures (3D)"}, s.view, view_parameters());
 }
 
 // The same tables with the struct types erased: for key look-ups and lists.

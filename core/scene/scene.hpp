@@ -38,6 +38,7 @@ enum class MotionType { free, prescribed, fixed };
 enum class PaddleType { piston, flap };
 enum class PrescribedType { constant, sinusoid, table };
 enum class TableQuantity { position, velocity };
+enum class ProjectionType { perspective, orthographic };
 enum class ReferenceKind { dam_break_front, hydrostatic_pressure, floating_equilibrium, taylor_green_decay,
                            dam_break_3d };
 
@@ -231,6 +232,18 @@ struct ReferenceSpec {
   ReferenceKind kind = ReferenceKind::dam_break_front;
 };
 
+// [view] (3D): the camera of the run's pictures (render/camera.hpp frames
+// what is not given: the tank whole in the picture, seen from the front left
+// above; docs/rendering.md)
+struct ViewSpec {
+  ProjectionType projection = ProjectionType::perspective;
+  std::optional<Vec3d> position;  // the eye, m (unset: on the default direction, at the distance that frames the tank)
+  std::optional<Vec3d> target;    // the point looked at, m (unset: the tank's centre)
+  Vec3d up{0.0, 0.0, 1.0};        // what is up in the picture (z)
+  double fov_deg = 30.0;          // perspective: vertical field of view, deg
+  std::optional<double> height;   // orthographic: the height the picture shows, m (unset: the tank framed)
+};
+
 // The whole case.
 struct Scene {
   std::string source_path;  // file the scene was loaded from ("" if built in code)
@@ -248,6 +261,7 @@ struct Scene {
   std::vector<GaugeSpec> gauges;
   std::vector<ProbeSpec> probes;
   std::optional<ReferenceSpec> reference;
+  std::optional<ViewSpec> view;
 
   int dimension() const { return case_settings.dimension; }
 };

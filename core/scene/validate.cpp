@@ -392,6 +392,34 @@ struct Checker {
     }
   }
 
+  // [view]: a camera that can look: up not zero nor along the line of sight,
+  // the eye not at the target, height only for an orthographic view
+  void view() const {
+    if (!s.view || dim != 3) return;
+    const ViewSpec& v = *s.view;
+    const Vec3d target = v.target.value_or(Vec3d{0.5 * s.tank.size[0], 0.5 * s.tank.size[1], 0.5 * s.tank.size[2]});
+    const auto norm = [](const Vec3d& a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); };
+    const double un = norm(v.up);
+    if (!(un > 0.0)) fail("view.up", "up must not be [0, 0, 0]");
+    if (v.position) {
+      const Vec3d d{target[0] - (*v.position)[0], target[1] - (*v.position)[1], target[2] - (*v.position)[2]};
+      const double dn = norm(d);
+      if (!(dn > eps)) {
+        fail(v.target ? "view.target" : "view.position",
+             "the eye " + fmt(*v.position) + " is at the target " + fmt(target) + ": the camera looks nowhere");
+      }
+      const Vec3d c{d[1] * v.up[2] - d[2] * v.up[1], d[2] * v.up[0] - d[0] * v.up[2], d[0] * v.up[1] - d[1] * v.up[0]};
+      if (!(norm(c) > 1e-6 * dn * un)) {
+        fail("view.up", "up " + fmt(v.up) + " is along the line of sight from " + fmt(*v.position) + " to " +
+                            fmt(target) + "; give an up across it");
+      }
+    }
+    if (v.height && v.projection != ProjectionType::orthographic) {
+      fail("view.height", "height is the orthographic view's; a perspective view takes fov_deg "
+                          "(or set projection = \"orthographic\")");
+    }
+  }
+
   // The [reference] measure needs its case (core/measure; flotsam bench).
   void reference() const {
     if (!s.reference) return;
@@ -432,6 +460,7 @@ void validate_scene(const Scene& scene, const LoadContext& ctx) {
   check.waves();
   check.measurements();
   check.reference();
+  check.view();
 }
 
 }  // namespace flotsam

@@ -58,10 +58,6 @@ int render_command(const RenderOptions& options, std::ostream& log) {
       log << "flotsam render: " << options.run_path << ": the run has no complete frame to render\n";
       return kExitBadInput;
     }
-    if (run.info().dimension == 3) {
-      log << "flotsam render: " << options.run_path << ": a 3D run; 3D runs are not rendered yet\n";
-      return kExitBadInput;
-    }
     prepare_png_dir(dir);
     render::OffscreenContext context;
     render::Renderer renderer(frame_style_for(run.info(), field, *size, options.layers));

@@ -3,19 +3,57 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "scene/case_file.hpp"
+
 namespace flotsam::cli {
+
+namespace {
+
+// A 3D run's tank and camera, from the case it recorded (the scene after
+// --set, else the case as given): the tank's inside [0, tank.size] and its
+// [view] table. A recording whose case cannot be read back gets the default
+// camera on the box of its particles at t = 0 (RunInfo::view_min, view_max).
+void tank_and_camera(const record::RunInfo& info, render::FrameStyle& s) {
+  s.tank_min = info.view_min;
+  s.tank_max = info.view_max;
+  const std::string& text = info.resolved_case_text.empty() ? info.case_text : info.resolved_case_text;
+  if (text.empty()) return;
+  Scene scene;
+  try {
+    scene = load_case_string(text, "the case recorded in run.h5");
+  } catch (const CaseError&) {
+    return;
+  }
+  if (scene.dimension() != 3) return;
+  s.tank_min = {0.0, 0.0, 0.0};
+  s.tank_max = scene.tank.size;
+  if (!scene.view) return;
+  const ViewSpec& v = *scene.view;
+  s.camera.projection = v.projection == ProjectionType::orthographic ? render::Projection::orthographic
+                                                                      : render::Projection::perspective;
+  s.camera.position = v.position;
+  s.camera.target = v.target;
+  s.camera.up = v.up;
+  s.camera.fov_deg = v.fov_deg;
+  s.camera.height = v.height;
+}
+
+}  // namespace
 
 render::FrameStyle frame_style_for(const record::RunInfo& info, render::Field field,
                                    std::array<int, 2> size, const FrameLayers& layers) {
-  // The renderer draws 2D runs (x, y); the 3D renderer is to come
-  if (info.dimension != 2) throw std::invalid_argument("3D runs are not rendered yet");
+  const bool three_d = info.dimension == 3;
+  if (three_d && (layers.smooth || layers.vectors))
+    throw std::invalid_argument("--smooth and --vectors draw 2D runs only; a 3D run's frames have neither yet");
   render::FrameStyle s;
   s.width = size[0];
   s.height = size[1];
   s.field = field;
+  // |g|: 2D as it always was (hypot of x, y), 3D of all three
+  const double gravity = three_d ? std::hypot(info.gravity[0], info.gravity[1], info.gravity[2])
+                           : std::hypot(info.gravity[0], info.gravity[1]);
   s.ranges = render::default_ranges({info.rest_density, info.sound_speed, info.eos_stiffness,
-                                     info.eos_gamma, std::hypot(info.gravity[0], info.gravity[1]),
-                                     info.water_height});
+                                     info.eos_gamma, gravity, info.water_height});
   s.world_min = {info.view_min[0], info.view_min[1]};
   s.world_max = {info.view_max[0], info.view_max[1]};
   s.spacing = info.spacing;
@@ -25,6 +63,11 @@ render::FrameStyle frame_style_for(const record::RunInfo& info, render::Field fi
   s.vectors = layers.vectors;
   s.vector_speed = layers.vector_speed;
   s.outlines = !layers.no_outlines;
+  if (three_d) {
+    s.dimension = 3;
+    tank_and_camera(info, s);
+    return s;  // 3D bodies have no outline yet; moorings and gauges are not drawn in 3D yet
+  }
   for (const record::BodyGeometry& b : info.body_geometry) s.overlay.bodies.push_back({b.name, b.outline, b.paddle});
   for (const record::MooringGeometry& m : info.moorings) s.overlay.moorings.push_back({m.body, {m.anchor[0], m.anchor[1]}, {m.attachment[0], m.attachment[1]}});
   for (const record::SeriesSite& g : info.gauges) s.overlay.gauges.push_back({g.name, g.x});

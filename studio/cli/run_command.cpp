@@ -333,12 +333,9 @@ int run_case(const RunOptions& options, std::ostream& log, bool log_is_tty, cons
     const Hdf5FrameWriter* recorder = h5.get();
     frames->add(std::move(h5));
 #ifdef FLOTSAM_HAVE_RENDER
-    if (!options.no_png && model.dimension == 3) {
-      // The renderer draws 2D runs; a 3D run's frames are in run.h5 and the
-      // CSV frames (ParaView opens run.xdmf). Asked-for PNG frames are an error.
-      if (!options.frames_dir.empty()) throw std::invalid_argument("--frames: 3D runs are not rendered yet (open run.xdmf in ParaView)");
-      log << "flotsam run: note: no PNG frames for a 3D run (not rendered yet; open run.xdmf in ParaView)\n";
-    } else if (!options.no_png) {
+    if (!options.no_png && model.dimension == 3 && (options.layers.smooth || options.layers.vectors))
+      throw std::invalid_argument("--smooth and --vectors draw 2D runs only; a 3D run's frames have neither yet");
+    if (!options.no_png) {
       // A headless GL context must be there; without one, default PNG frames
       // are skipped with a warning, asked-for ones (--frames) are an error
       bool have_gl = true;
