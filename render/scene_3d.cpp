@@ -1,3 +1,5 @@
+#include <glad/gl.h>
+
 #include "scene_3d.hpp"
 
 #include <algorithm>
@@ -173,7 +175,7 @@ Scene3dPass::~Scene3dPass() {
   glDeleteRenderbuffers(1, &depth_rb_);
 }
 
-void Scene3dPass::draw(const Snapshot& frame, const FrameStyle& st, const FrameLayout& l, GLuint fbo, GLuint lut) {
+void Scene3dPass::draw(const Snapshot& frame, const FrameStyle& st, const FrameLayout& l, unsigned fbo, unsigned lut) {
   // Depth buffer of the image size on the renderer's framebuffer
   glBindFramebuffer(GL_FRAMEBUFFER, fbo);
   if (depth_w_ != st.width || depth_h_ != st.height) {

@@ -8,8 +8,6 @@
 // framebuffer, adding a depth buffer to it); needs a current GL 3.3 context.
 #pragma once
 
-#include <glad/gl.h>
-
 #include <vector>
 
 #include "camera.hpp"
@@ -43,12 +41,13 @@ class Scene3dPass {
   // Draws into the bound framebuffer `fbo` (giving it a depth buffer of the
   // style's size), inside layout.plot; `lut` is the colour table texture.
   // Leaves depth testing off and the viewport the whole image.
-  void draw(const Snapshot& frame, const FrameStyle& style, const FrameLayout& layout, GLuint fbo, GLuint lut);
+  void draw(const Snapshot& frame, const FrameStyle& style, const FrameLayout& layout, unsigned fbo, unsigned lut);  // GL names
 
  private:
-  GLuint sphere_program_ = 0, flat_program_ = 0;
-  GLuint sphere_vao_ = 0, sphere_vbo_ = 0, flat_vao_ = 0, flat_vbo_ = 0;
-  GLuint depth_rb_ = 0;
+  // GL names (GLuint)
+  unsigned sphere_program_ = 0, flat_program_ = 0;
+  unsigned sphere_vao_ = 0, sphere_vbo_ = 0, flat_vao_ = 0, flat_vbo_ = 0;
+  unsigned depth_rb_ = 0;
   int depth_w_ = 0, depth_h_ = 0;
   std::vector<float> particles_;  // scratch: x, y, z, value, kind per drawn particle
 };
