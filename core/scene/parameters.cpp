@@ -381,7 +381,7 @@ std::span<const Param<ViewSpec>> view_parameters() {
                            .dimensions = in_3d, .dimension_hint = hint}),
       param<&V::target>({.key = "target", .unit = "m", .description = "the point looked at (default: the tank's centre)",
                          .dimensions = in_3d, .dimension_hint = hint}),
-      param<&V::up>({.key = "up", .description = "the direction that is up in the picture",
+      param<&V::up>({.key = "up", .description = "the direction that is up in the picture (default: z)",
                      .dimensions = in_3d, .dimension_hint = hint}),
       param<&V::fov_deg>({.key = "fov_deg", .unit = "deg", .description = "perspective: vertical field of view",
                           .range = open(0.0, 170.0), .dimensions = in_3d, .dimension_hint = hint}),

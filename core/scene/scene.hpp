@@ -239,7 +239,7 @@ struct ViewSpec {
   ProjectionType projection = ProjectionType::perspective;
   std::optional<Vec3d> position;  // the eye, m (unset: on the default direction, at the distance that frames the tank)
   std::optional<Vec3d> target;    // the point looked at, m (unset: the tank's centre)
-  Vec3d up{0.0, 0.0, 1.0};        // what is up in the picture (z)
+  std::optional<Vec3d> up;        // what is up in the picture (unset: z)
   double fov_deg = 30.0;          // perspective: vertical field of view, deg
   std::optional<double> height;   // orthographic: the height the picture shows, m (unset: the tank framed)
 };

@@ -399,7 +399,8 @@ struct Checker {
     const ViewSpec& v = *s.view;
     const Vec3d target = v.target.value_or(Vec3d{0.5 * s.tank.size[0], 0.5 * s.tank.size[1], 0.5 * s.tank.size[2]});
     const auto norm = [](const Vec3d& a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); };
-    const double un = norm(v.up);
+    const Vec3d view_up = v.up.value_or(Vec3d{0.0, 0.0, 1.0});
+    const double un = norm(view_up);
     if (!(un > 0.0)) fail("view.up", "up must not be [0, 0, 0]");
     if (v.position) {
       const Vec3d d{target[0] - (*v.position)[0], target[1] - (*v.position)[1], target[2] - (*v.position)[2]};
@@ -408,9 +409,9 @@ struct Checker {
         fail(v.target ? "view.target" : "view.position",
              "the eye " + fmt(*v.position) + " is at the target " + fmt(target) + ": the camera looks nowhere");
       }
-      const Vec3d c{d[1] * v.up[2] - d[2] * v.up[1], d[2] * v.up[0] - d[0] * v.up[2], d[0] * v.up[1] - d[1] * v.up[0]};
+      const Vec3d c{d[1] * view_up[2] - d[2] * view_up[1], d[2] * view_up[0] - d[0] * view_up[2], d[0] * view_up[1] - d[1] * view_up[0]};
       if (!(norm(c) > 1e-6 * dn * un)) {
-        fail("view.up", "up " + fmt(v.up) + " is along the line of sight from " + fmt(*v.position) + " to " +
+        fail("view.up", "up " + fmt(view_up) + " is along the line of sight from " + fmt(*v.position) + " to " +
                             fmt(target) + "; give an up across it");
       }
     }

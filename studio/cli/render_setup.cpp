@@ -33,7 +33,7 @@ void tank_and_camera(const record::RunInfo& info, render::FrameStyle& s) {
                                                                       : render::Projection::perspective;
   s.camera.position = v.position;
   s.camera.target = v.target;
-  s.camera.up = v.up;
+  if (v.up) s.camera.up = *v.up;
   s.camera.fov_deg = v.fov_deg;
   s.camera.height = v.height;
 }

@@ -441,3 +441,57 @@ TEST(Scene3D, ValidationUsesTheThirdAxis) {
 
 }  // namespace
 }  // namespace flotsam
+
+namespace flotsam {
+namespace {
+
+// [view] (3D): the camera's keys reach the scene, save and load back; unset
+// keys stay unset (framed by the renderer)
+TEST(Scene3D, ViewKeys) {
+  const Scene s = load_case_string(with_minimal_3d("[view]\nprojection = \"orthographic\"\nposition = [1.0, -3.0, 2.0]\n"
+                                                   "up = [0.0, 0.1, 1.0]\nheight = 1.5\n"),
+                                   "case.toml");
+  ASSERT_TRUE(s.view.has_value());
+  EXPECT_EQ(s.view->projection, ProjectionType::orthographic);
+  EXPECT_EQ(s.view->position, (Vec3d{1.0, -3.0, 2.0}));
+  EXPECT_FALSE(s.view->target.has_value());
+  EXPECT_EQ(s.view->up, (Vec3d{0.0, 0.1, 1.0}));
+  EXPECT_FALSE(s.view->target.has_value());
+  EXPECT_EQ(s.view->height, 1.5);
+  const Scene back = load_case_string(save_case(s), "saved.toml");
+  ASSERT_TRUE(back.view.has_value());
+  EXPECT_EQ(back.view->position, s.view->position);
+  EXPECT_EQ(back.view->height, s.view->height);
+  EXPECT_EQ(back.view->fov_deg, 30.0);
+  EXPECT_FALSE(load_case_string(with_minimal_3d(""), "case.toml").view.has_value());
+  // --set makes the table
+  const Scene o = load_case_string(with_minimal_3d(""), "case.toml", {"view.fov_deg=45"});
+  ASSERT_TRUE(o.view.has_value());
+  EXPECT_EQ(o.view->fov_deg, 45.0);
+}
+
+// A camera that cannot look, a perspective height, a field of view out of
+// range, a 2D [view]: errors at the key, file:line:column
+TEST(Scene3D, ViewErrors) {
+  const CaseError up = load_error(with_minimal_3d("[view]\nup = [0.0, 0.0, 0.0]\n"));
+  expect_at(up, 9, 6, "view.up");
+  EXPECT_EQ(up.message, "up must not be [0, 0, 0]");
+  const CaseError along = load_error(with_minimal_3d("[view]\nposition = [1.0, 0.5, 4.0]\ntarget = [1.0, 0.5, 0.0]\n"));
+  expect_at(along, 8, 1, "view.up");  // not given: where its table is
+  EXPECT_NE(along.message.find("along the line of sight"), std::string::npos) << along.message;
+  const CaseError same = load_error(with_minimal_3d("[view]\nposition = [1.0, 0.5, 0.5]\n"));
+  expect_at(same, 9, 12, "view.position");
+  EXPECT_NE(same.message.find("is at the target [1, 0.5, 0.5]"), std::string::npos) << same.message;
+  const CaseError height = load_error(with_minimal_3d("[view]\nheight = 2.0\n"));
+  expect_at(height, 9, 10, "view.height");
+  const CaseError fov = load_error(with_minimal_3d("[view]\nfov_deg = 180.0\n"));
+  expect_at(fov, 9, 11, "view.fov_deg");
+  const CaseError proj = load_error(with_minimal_3d("[view]\nprojection = \"fisheye\"\n"));
+  expect_at(proj, 9, 14, "view.projection");
+  const CaseError two_d = load_error(test::with_minimal("[view]\nfov_deg = 40.0\n"));
+  EXPECT_EQ(two_d.key, "view.fov_deg");
+  EXPECT_NE(two_d.message.find("[view] is for 3D cases"), std::string::npos) << two_d.message;
+}
+
+}  // namespace
+}  // namespace flotsam
