@@ -1,6 +1,7 @@
 // flotsam info and flotsam render on a 3D run.h5 (hand-made: 3D scenes do not
 // compile yet): info says 3D and prints the three ranges of the domain;
-// render refuses it clearly (the 3D renderer is to come) and writes nothing.
+// render draws it (its case has no tank: the camera frames the particles'
+// box at t = 0).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -33,12 +34,12 @@ TEST(CliRecord3d, InfoPrintsTheDimensionAndTheThreeDimensionalDomain) {
   EXPECT_NE(info.out.find("4 in the last frame"), std::string::npos) << info.out;
 }
 
-TEST(CliRecord3d, RenderRefusesAThreeDimensionalRun) {
+TEST(CliRecord3d, RenderDrawsAHandMadeThreeDimensionalRun) {
   const fs::path dir = test_dir();
   record_test::write_run_3d(dir, 2);
-  const cli_test::CliResult r = run_flotsam("render run.h5 -o frames", dir);
-  EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.err.find("flotsam render: run.h5: a 3D run; 3D runs are not rendered yet"), std::string::npos)
-      << r.err << r.out;
-  EXPECT_FALSE(fs::exists(dir / "frames"));
+  const cli_test::CliResult r = run_flotsam("render run.h5 -o frames --size 320x200", dir);
+  EXPECT_EQ(r.code, 0) << r.err << r.out;
+  EXPECT_TRUE(fs::exists(dir / "frames/frame_00000.png"));
+  EXPECT_TRUE(fs::exists(dir / "frames/frame_00001.png"));
+  EXPECT_FALSE(fs::exists(dir / "frames/frame_00002.png"));
 }
