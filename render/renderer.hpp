@@ -9,8 +9,10 @@
 // velocity arrows (FrameStyle::vectors); body and paddle outlines, moorings and
 // gauges from FrameStyle::overlay; a colour bar
 // with labelled values on the right; the title, field name and simulated time
-// along the top. No multisampling, no blending: the same snapshot and style
-// give the same bytes.
+// along the top. A 3D style (FrameStyle::dimension 3) draws the plot through
+// its camera instead: lit spheres in the tank's box (scene_3d.hpp), with the
+// same bar and title. No multisampling, no blending: the same snapshot and
+// style give the same bytes.
 #pragma once
 
 #include <array>
