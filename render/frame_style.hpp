@@ -55,8 +55,8 @@ struct BodyOutline {
 };
 struct MooringLine {
   std::string body;                        // name of the body it holds
-  std::array<double, 2> anchor{0.0, 0.0};      // world, m
-  std::array<double, 2> attachment{0.0, 0.0};  // body frame about the centre of mass, m
+  std::array<double, 3> anchor{0.0, 0.0, 0.0};      // world, m (z: 3D only, 0 in 2D)
+  std::array<double, 3> attachment{0.0, 0.0, 0.0};  // body frame about the centre of mass, m (z: 3D only)
 };
 struct GaugeLine {
   std::string name;

@@ -62,8 +62,8 @@ void add_moorings(TriangleBatch& lines, const Snapshot& frame, const FrameStyle&
   for (const MooringLine& m : style.overlay.moorings) {
     const BodyFrame* pose = pose_of(frame, m.body);
     if (!pose) continue;
-    const auto anchor = to_pixel(style, layout, m.anchor);
-    lines.segment(anchor, to_pixel(style, layout, world_point(*pose, m.attachment)), w);
+    const auto anchor = to_pixel(style, layout, {m.anchor[0], m.anchor[1]});
+    lines.segment(anchor, to_pixel(style, layout, world_point(*pose, {m.attachment[0], m.attachment[1]})), w);
     const double r = 2.5 * w;
     lines.add(static_cast<float>(anchor[0] - r), static_cast<float>(anchor[1] - r), static_cast<float>(anchor[0] + r),
               static_cast<float>(anchor[1] + r), 0, 0, 0, 0);

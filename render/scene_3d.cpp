@@ -134,6 +134,25 @@ std::vector<float> tank_edges(const FrameStyle& st) {
   return v;
 }
 
+// Mooring lines at the frame's body poses: anchor (world) to attachment
+// (body frame, turned by the body's unit quaternion q: p' = p + 2 w (v x p) + 2 v x (v x p))
+std::vector<float> mooring_lines(const Snapshot& frame, const FrameStyle& st) {
+  std::vector<float> v;
+  for (const MooringLine& m : st.overlay.moorings) {
+    const auto b = std::find_if(frame.bodies.begin(), frame.bodies.end(), [&](const BodyFrame& f) { return f.name == m.body; });
+    if (b == frame.bodies.end()) continue;
+    const Vec3 q{b->qx, b->qy, b->qz};
+    const Vec3& p = m.attachment;
+    const Vec3 t{2.0 * (q[1] * p[2] - q[2] * p[1]), 2.0 * (q[2] * p[0] - q[0] * p[2]), 2.0 * (q[0] * p[1] - q[1] * p[0])};
+    const Vec3 turned{p[0] + b->qw * t[0] + (q[1] * t[2] - q[2] * t[1]), p[1] + b->qw * t[1] + (q[2] * t[0] - q[0] * t[2]),
+                      p[2] + b->qw * t[2] + (q[0] * t[1] - q[1] * t[0])};
+    const Vec3 end{b->x + turned[0], b->y + turned[1], b->z + turned[2]};
+    for (const Vec3* e : {&m.anchor, &end})
+      v.insert(v.end(), {static_cast<float>((*e)[0]), static_cast<float>((*e)[1]), static_cast<float>((*e)[2])});
+  }
+  return v;
+}
+
 }  // namespace
 
 CameraPose frame_pose(const FrameStyle& style, const FrameLayout& layout) {
@@ -280,6 +299,22 @@ void Scene3dPass::draw(const Snapshot& frame, const FrameStyle& st, const FrameL
                   2.0f * static_cast<float>(oy) / static_cast<float>(ph));
       glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(edges.size() / 3));
     }
+
+  // Mooring lines over everything (they are mostly under water), as in 2D
+  const std::vector<float> moorings = st.outlines ? mooring_lines(frame, st) : std::vector<float>{};
+  if (!moorings.empty()) {
+    const auto mc = unit(kMooringColor);
+    glUniform3f(glGetUniformLocation(flat_program_, "u_color"), mc[0], mc[1], mc[2]);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(moorings.size() * sizeof(float)), moorings.data(),
+                 GL_STREAM_DRAW);
+    glDisable(GL_DEPTH_TEST);
+    for (int ox = 0; ox < l.text_scale; ++ox)
+      for (int oy = 0; oy < l.text_scale; ++oy) {
+        glUniform2f(glGetUniformLocation(flat_program_, "u_offset"), 2.0f * static_cast<float>(ox) / static_cast<float>(pw),
+                    2.0f * static_cast<float>(oy) / static_cast<float>(ph));
+        glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(moorings.size() / 3));
+      }
+  }
 
   // Back to the state the rest of the frame is drawn in
   glDepthMask(GL_TRUE);

@@ -2,7 +2,9 @@
 // water (floor and far walls, filled, flat), the fluid and body particles as
 // lit sphere impostors (a point sprite per particle whose fragments take the
 // normal and depth of a sphere 1.2 spacings across), then the tank's twelve
-// edges over everything they are in front of. Wall particles are not drawn.
+// edges over everything they are in front of, and the mooring lines
+// (FrameStyle::overlay, with outlines on) over everything. Wall particles are
+// not drawn.
 // Depth-tested, no blending, no multisampling: the same snapshot and style
 // give the same bytes. Part of Renderer (it draws into the renderer's
 // framebuffer, adding a depth buffer to it); needs a current GL 3.3 context.

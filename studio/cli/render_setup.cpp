@@ -63,13 +63,13 @@ render::FrameStyle frame_style_for(const record::RunInfo& info, render::Field fi
   s.vectors = layers.vectors;
   s.vector_speed = layers.vector_speed;
   s.outlines = !layers.no_outlines;
+  for (const record::MooringGeometry& m : info.moorings) s.overlay.moorings.push_back({m.body, m.anchor, m.attachment});
   if (three_d) {
     s.dimension = 3;
     tank_and_camera(info, s);
-    return s;  // 3D bodies have no outline yet; moorings and gauges are not drawn in 3D yet
+    return s;  // 3D bodies have no outline yet; gauges are not drawn in 3D yet
   }
   for (const record::BodyGeometry& b : info.body_geometry) s.overlay.bodies.push_back({b.name, b.outline, b.paddle});
-  for (const record::MooringGeometry& m : info.moorings) s.overlay.moorings.push_back({m.body, {m.anchor[0], m.anchor[1]}, {m.attachment[0], m.attachment[1]}});
   for (const record::SeriesSite& g : info.gauges) s.overlay.gauges.push_back({g.name, g.x});
   return s;
 }

@@ -242,3 +242,24 @@ TEST_F(Scene3dTest, TwoDimensionalFrameAfterThreeDimensionalOnes) {
   r.set_style(st2);
   EXPECT_EQ(r.render(f2).rgb, fresh.rgb);
 }
+
+// A mooring line from the floor to a body turned 90 deg about z: drawn over the
+// water at the turned attachment, and not with outlines off
+TEST_F(Scene3dTest, MooringLineAtTheTurnedAttachment) {
+  FrameStyle st = style_3d();
+  st.overlay.moorings.push_back({"buoy", {0.5, 0.4, 0.0}, {0.1, 0.0, 0.0}});
+  Snapshot f = water_frame();
+  BodyFrame b;
+  b.name = "buoy";
+  b.x = 0.5, b.y = 0.3, b.z = 0.6;
+  b.qw = std::sqrt(0.5), b.qz = std::sqrt(0.5);  // (0.1, 0, 0) turns to (0, 0.1, 0)
+  f.bodies.push_back(b);
+  Renderer r(st);
+  const Image img = r.render(f);
+  for (const double z : {0.1, 0.3, 0.5})
+    EXPECT_TRUE(near_colour(img, pixel_of(st, {0.5, 0.4, z}), kMooringColor)) << "z = " << z;
+  st.outlines = false;
+  r.set_style(st);
+  const Image off = r.render(f);
+  for (const double z : {0.1, 0.3, 0.5}) EXPECT_FALSE(near_colour(off, pixel_of(st, {0.5, 0.4, z}), kMooringColor));
+}
