@@ -10,6 +10,7 @@ add_library(flotsam_measure STATIC
   interpolation.cpp
   wave_gauge.cpp
   wave_record.cpp
+  wave_spectrum.cpp
   water_height.cpp
 )
 target_include_directories(flotsam_measure PUBLIC ${PROJECT_SOURCE_DIR}/core)

@@ -4,6 +4,8 @@ add_library(flotsam_waves STATIC
   biesel_1951_wavemaker.cpp
   madsen_1971_second_order.cpp
   paddle_drive.cpp
+  hasselmann_1973_spectrum.cpp
+  wave_components.cpp
 )
 target_include_directories(flotsam_waves PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(flotsam_waves PRIVATE flotsam_warnings)
