@@ -172,8 +172,15 @@ void paddle_state(const BodyModel& paddle, const PaddleDrive& drive, double t, B
   double rate = d.omega * (half * std::cos(wt) + 2 * a2 * std::cos(2 * wt));
   if (d.amplitude_rate != 0.0 || d.second_rate != 0.0)
     rate += d.amplitude_rate * std::sin(wt) + d.second_rate * std::sin(2 * wt);
-  const double x = r * law;
-  const double dx = dr * law + r * rate;
+  // An irregular sea's components (none for regular waves: their bits unchanged)
+  double law_all = law, rate_all = rate;
+  if (!p.components.empty()) {
+    const StrokeValues c = stroke_at(p.components, t);
+    law_all += c.x;
+    rate_all += c.rate;
+  }
+  const double x = r * law_all;
+  const double dx = dr * law_all + r * rate_all;
   if (!p.flap) {
     b.position = {p.rest_position[0] + x, p.rest_position[1]};
     b.velocity = {dx, 0.0};

@@ -16,6 +16,7 @@
 #include "bodies/prescribed_motion.hpp"
 #include "scene/scene.hpp"
 #include "waves/paddle_drive.hpp"
+#include "waves/wave_components.hpp"
 
 namespace flotsam {
 
@@ -38,6 +39,9 @@ struct PaddleMotion {
   Vec2d rest_position{0.0, 0.0};  // centre of mass at rest, world, m
   bool second_order = false;      // A2 follows the wave height when it is steered
   std::size_t drive = 0;          // its PaddleDrive: State::paddles[drive]
+  // An irregular sea's components (waves/wave_components.hpp), added to the
+  // drive's law (whose stroke is then 0); empty for regular waves.
+  std::vector<StrokeComponent> components;  // [components] omega rad/s, S_n/2 m, phase rad
 };
 
 // The 3D parts of a body (3D runs; empty in 2D): docs/bodies.md "3D bodies".

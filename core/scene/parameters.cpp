@@ -20,6 +20,7 @@ constexpr std::string_view shape_names[] = {"wedge", "cylinder", "box", "polygon
 constexpr unsigned shape_dimensions[] = {in_both, in_both, in_both, in_2d, in_3d, in_3d};
 constexpr std::string_view motion_names[] = {"free", "prescribed", "fixed"};
 constexpr std::string_view paddle_names[] = {"piston", "flap"};
+constexpr std::string_view spectrum_names[] = {"regular", "jonswap", "pierson_moskowitz"};
 constexpr std::string_view prescribed_names[] = {"constant", "sinusoid", "table"};
 constexpr std::string_view table_quantity_names[] = {"position", "velocity"};
 constexpr std::string_view axis_names[] = {"x", "y", "z"};
@@ -290,15 +291,17 @@ std::span<const Param<MooringSpec>> mooring_parameters() {
 // [[paddle]]
 std::span<const Param<PaddleSpec>> paddle_parameters() {
   using P = PaddleSpec;
+  using W = WavesSpec;
+  constexpr unsigned kIrregular = only(SeaSpectrum::jonswap, SeaSpectrum::pierson_moskowitz);
   static constexpr Param<P> params[] = {
       param<&P::type>({.key = "type", .description = "paddle type", .choices = paddle_names,
                        .selector = true}),
       param<&P::x>({.key = "x", .unit = "m", .description = "rest position of the paddle face"}),
+      // Regular waves need both (scene/validate.cpp); an irregular sea (waves) takes neither
       param<&P::wave_height>({.key = "wave_height", .unit = "m",
-                              .description = "target wave height H", .range = positive(),
-                              .required = true}),
-      param<&P::period>({.key = "period", .unit = "s", .description = "wave period T",
-                         .range = positive(), .required = true}),
+                              .description = "target wave height H (regular waves)", .range = positive()}),
+      param<&P::period>({.key = "period", .unit = "s", .description = "wave period T (regular waves)",
+                         .range = positive()}),
       param<&P::ramp>({.key = "ramp", .unit = "s", .description = "ramp-up time",
                        .range = non_negative()}),
       param<&P::hinge_y>({.key = "hinge_y", .unit = "m", .description = "flap hinge height",
@@ -307,6 +310,28 @@ std::span<const Param<PaddleSpec>> paddle_parameters() {
                           .dimension_hint = "a 3D flap is hinged on the floor, its hinge line along y"}),
       param<&P::second_order>({.key = "second_order",
                                .description = "Madsen 1971 second-order correction"}),
+      param<&P::waves, &W::spectrum>({.key = "waves.spectrum", .description = "sea spectrum (regular: wave_height and period)",
+                                      .choices = spectrum_names, .selector = true}),
+      param<&P::waves, &W::hs>({.key = "waves.hs", .unit = "m", .description = "significant wave height Hm0 (random sea)",
+                                .range = positive(), .applies_to = kIrregular}),
+      param<&P::waves, &W::tp>({.key = "waves.tp", .unit = "s", .description = "peak period Tp",
+                                .range = positive(), .required = true, .applies_to = kIrregular}),
+      param<&P::waves, &W::gamma>({.key = "waves.gamma", .description = "JONSWAP peak enhancement factor",
+                                   .range = closed(1.0, 20.0), .applies_to = only(SeaSpectrum::jonswap)}),
+      param<&P::waves, &W::seed>({.key = "waves.seed", .description = "seed of the random phases",
+                                  .range = non_negative(), .applies_to = kIrregular}),
+      param<&P::waves, &W::focused>({.key = "waves.focused", .description = "a focused wave group (NewWave) instead of a random sea",
+                                     .applies_to = kIrregular}),
+      param<&P::waves, &W::amplitude>({.key = "waves.amplitude", .unit = "m",
+                                       .description = "crest amplitude of the focused group", .range = positive(),
+                                       .applies_to = kIrregular}),
+      param<&P::waves, &W::focus_x>({.key = "waves.focus_x", .unit = "m", .description = "where the group focuses",
+                                     .applies_to = kIrregular}),
+      param<&P::waves, &W::focus_time>({.key = "waves.focus_time", .unit = "s", .description = "when the group focuses",
+                                        .range = non_negative(), .applies_to = kIrregular}),
+      param<&P::waves, &W::components>({.key = "waves.components",
+                                        .description = "wave components between 0.5 and 3 peak frequencies",
+                                        .range = closed(1.0, 4096.0), .applies_to = kIrregular}),
   };
   return params;
 }

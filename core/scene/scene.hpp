@@ -36,6 +36,7 @@ enum class InitialFlowType { none, taylor_green, progressive_wave };
 enum class ShapeType { wedge, cylinder, box, polygon, sphere, mesh };  // polygon 2D only; sphere, mesh 3D only
 enum class MotionType { free, prescribed, fixed };
 enum class PaddleType { piston, flap };
+enum class SeaSpectrum { regular, jonswap, pierson_moskowitz };
 enum class PrescribedType { constant, sinusoid, table };
 enum class TableQuantity { position, velocity };
 enum class ReferenceKind { dam_break_front, hydrostatic_pressure, floating_equilibrium, taylor_green_decay,
@@ -180,15 +181,32 @@ struct MooringSpec {
 };
 
 // [[paddle]]
+// [[paddle]] waves = { ... }: an irregular sea or a focused wave group
+// (waves/wave_components.hpp) instead of regular waves. `spectrum` regular:
+// the paddle's wave_height and period make regular waves.
+struct WavesSpec {
+  SeaSpectrum spectrum = SeaSpectrum::regular;
+  std::optional<double> hs;          // significant wave height Hm0, m (random sea)
+  double tp = 1.0;                   // peak period, s
+  double gamma = 3.3;                // JONSWAP peak enhancement, -
+  int seed = 1;                      // draws the random phases
+  bool focused = false;              // a focused group (NewWave) instead of a random sea
+  std::optional<double> amplitude;   // the group's crest at focus, m
+  std::optional<double> focus_x;     // where the group focuses, m
+  std::optional<double> focus_time;  // when, s
+  int components = 256;              // frequencies from 0.5 to 3 peak frequencies
+};
+
 struct PaddleSpec {
   PaddleType type = PaddleType::piston;
   double x = 0.2;            // rest position of the paddle face, m
-  double wave_height = 0.1;  // m
-  double period = 2.0;       // s
+  std::optional<double> wave_height;  // regular waves' H, m (required for regular waves)
+  std::optional<double> period;       // regular waves' T, s (required for regular waves)
   double ramp = 2.0;         // s
   double hinge_y = 0.0;      // flap hinge height, m
   bool second_order = false; // Madsen 1971 correction
   std::string source_location;
+  WavesSpec waves;         // an irregular sea (last: {type, x, ...} initialisers stay as they were)
 };
 
 // [[damping_zone]]

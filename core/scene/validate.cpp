@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 #include <string_view>
+#include <tuple>
 #include <vector>
 
 #include "scene/nearest_key.hpp"
@@ -309,6 +310,51 @@ struct Checker {
     }
   }
 
+  // A paddle makes regular waves (wave_height and period) or the sea of its
+  // waves table: a random sea (hs) or a focused group (amplitude, focus_x,
+  // focus_time), never both.
+  void paddle_waves(const PaddleSpec& p, const std::string& path) const {
+    const WavesSpec& w = p.waves;
+    if (w.spectrum == SeaSpectrum::regular) {
+      for (const auto& [key, value, what] : {std::tuple{"wave_height", &p.wave_height, "the wave height H, m"},
+                                             std::tuple{"period", &p.period, "the wave period T, s"}}) {
+        if (!value->has_value())
+          fail(path + "." + key, std::string("missing required key '") + key + "' in [[paddle]] (" + what +
+                                     "): regular waves take wave_height and period; an irregular sea takes "
+                                     "waves = { spectrum = \"jonswap\", hs = ..., tp = ... }");
+      }
+      return;
+    }
+    const std::string sea = "waves.spectrum = \"" + std::string(w.spectrum == SeaSpectrum::jonswap ? "jonswap" : "pierson_moskowitz") + "\"";
+    for (const auto& [key, value] : {std::pair{"wave_height", &p.wave_height}, std::pair{"period", &p.period}}) {
+      if (value->has_value())
+        fail(path + "." + key, std::string("'") + key + "' does not apply with " + sea +
+                                   " (the sea's hs and tp set the waves)");
+    }
+    if (p.second_order) fail(path + ".second_order", "second_order (Madsen 1971) is for regular waves, not with " + sea);
+    const std::string wv = path + ".waves";
+    if (!w.focused) {
+      if (!w.hs) fail(wv + ".hs", "missing required key 'hs' in " + wv + " (significant wave height Hm0, m) for a random sea");
+      for (const auto& [key, value] : {std::pair{"amplitude", &w.amplitude}, std::pair{"focus_x", &w.focus_x},
+                                       std::pair{"focus_time", &w.focus_time}}) {
+        if (value->has_value())
+          fail(wv + "." + key, std::string("'") + key + "' is for a focused group: set focused = true, or remove it");
+      }
+      return;
+    }
+    if (w.hs) fail(wv + ".hs", "'hs' is for a random sea; a focused group takes amplitude, focus_x and focus_time");
+    for (const auto& [key, value, what] :
+         {std::tuple{"amplitude", &w.amplitude, "the crest amplitude at focus, m"},
+          std::tuple{"focus_x", &w.focus_x, "where the group focuses, m"},
+          std::tuple{"focus_time", &w.focus_time, "when the group focuses, s"}}) {
+      if (!value->has_value())
+        fail(wv + "." + key, std::string("missing required key '") + key + "' in " + wv + " (" + what + ") for a focused group");
+    }
+    if (!(*w.focus_x > p.x) || !inside_x(*w.focus_x))
+      fail(wv + ".focus_x", "focus_x = " + fmt(*w.focus_x) + " must lie in the tank beyond the paddle (x = " + fmt(p.x) +
+                                ")");
+  }
+
   // Paddles, damping zones and the beach lie along the tank.
   void waves() const {
     const std::string width = "[0, " + fmt(s.tank.size[0]) + "]";
@@ -316,6 +362,7 @@ struct Checker {
       const PaddleSpec& p = s.paddles[i];
       const std::string path = element_path("paddle", i, "");
       if (!inside_x(p.x)) fail(path + ".x", "x = " + fmt(p.x) + " is outside the tank " + width);
+      paddle_waves(p, path);
       if (p.type == PaddleType::flap && p.hinge_y > height()) {
         fail(path + ".hinge_y", "hinge_y " + fmt(p.hinge_y) + " is above the tank height " +
                                     fmt(height()));

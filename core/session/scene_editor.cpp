@@ -115,6 +115,8 @@ std::size_t SceneEditor::add_paddle(double x, PaddleType type) {
   PaddleSpec p;
   p.type = type;
   p.x = x;
+  p.wave_height = 0.1;  // m, s: replaced from the depth below where there is water
+  p.period = 2.0;
   const double depth = scene_.tank.water_depth;
   if (depth > 0.0) {
     // Linear dispersion, omega^2 = g k tanh(k h) (Dean & Dalrymple 1991, eq. 3.30), at k h = pi/2

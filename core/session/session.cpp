@@ -247,7 +247,10 @@ struct Session::Impl {
     st.alpha = scene.fluid.viscosity.alpha;
     st.nu = scene.fluid.viscosity.nu;
     st.paddles.clear();
-    for (const PaddleSpec& p : scene.paddles) st.paddles.push_back({p.wave_height, p.period});
+    for (const PaddleSpec& p : scene.paddles) {
+      const bool regular = p.waves.spectrum == SeaSpectrum::regular;
+      st.paddles.push_back({p.wave_height.value_or(0.0), regular ? p.period.value_or(0.0) : p.waves.tp, regular});
+    }
     History fresh;
     fresh.generation = st.generation;
     if (sim) {
@@ -436,14 +439,14 @@ struct Session::Impl {
     const PaddleSpec& p = edited.paddles[i];
     std::vector<std::string> warnings;
     try {
-      warnings = steer_paddle(sim->model, sim->state, i, p.wave_height, p.period);
+      warnings = steer_paddle(sim->model, sim->state, i, p.wave_height.value_or(0.0), p.period.value_or(0.0));
     } catch (const std::exception& e) {
       st.message = e.what();
       return;
     }
     scene.paddles[i].wave_height = p.wave_height;
     scene.paddles[i].period = p.period;
-    st.paddles.at(i) = {p.wave_height, p.period};
+    st.paddles.at(i) = {*p.wave_height, *p.period, true};
     st.message.clear();
     for (const std::string& w : warnings) st.message += (st.message.empty() ? "" : "; ") + w;
     std::lock_guard lock(mutex);

@@ -63,6 +63,7 @@ struct RunConstants {
 struct PaddleWaves {
   double wave_height = 0.0;  // m
   double period = 0.0;       // s
+  bool steerable = true;     // false: an irregular sea (waves = {...}), not steered
 };
 
 struct Status {

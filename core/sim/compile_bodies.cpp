@@ -177,19 +177,41 @@ PaddleMotion paddle_motion(const PaddleSpec& p, double depth, Vec2d rest_positio
     throw error("second_order (Madsen 1971) is for a piston; a flap takes first-order motion only");
   if (p.type == PaddleType::flap && p.hinge_y != 0.0)
     throw error("a flap hinged above the floor (hinge_y > 0) is not implemented yet");
-  if (!(p.period > 0) || !(p.wave_height > 0)) throw error("period and wave_height must be positive");
   PaddleMotion motion;
   motion.flap = p.type == PaddleType::flap;
   motion.second_order = p.second_order;
-  const PaddleSetting setting = paddle_setting(motion.flap, p.second_order, p.wave_height, p.period, depth, g);
-  motion.omega = setting.omega;
   motion.ramp = p.ramp;
-  motion.stroke = setting.stroke;
-  motion.second_order_amplitude = setting.second_order_amplitude;
   motion.hinge = {p.x, p.hinge_y};
   motion.lever = depth - p.hinge_y;
   motion.rest_position = rest_position;
-  paddle_wave_warnings(where, p.wave_height, setting, depth, p.second_order, warnings);
+  if (p.waves.spectrum != SeaSpectrum::regular) {
+    // An irregular sea: the drive's own stroke is 0 (it keeps the peak
+    // frequency), the components make the waves (waves/wave_components.hpp)
+    const WavesSpec& w = p.waves;
+    const SpectrumSampling sampling{.spectrum = w.spectrum == SeaSpectrum::jonswap ? SpectrumType::jonswap
+                                                                                    : SpectrumType::pierson_moskowitz,
+                                    .peak_period = w.tp,
+                                    .gamma = w.gamma,
+                                    .count = w.components};
+    const std::vector<WaveComponent> sea =
+        w.focused ? focused_group(sampling, w.amplitude.value_or(0.0), w.focus_x.value_or(p.x) - p.x,
+                                  w.focus_time.value_or(0.0), depth, g)
+                  : random_sea(sampling, w.hs.value_or(0.0), static_cast<std::uint64_t>(w.seed), depth, g);
+    motion.components = paddle_strokes(sea, motion.flap, depth);
+    motion.omega = 2 * std::numbers::pi / w.tp;
+    if (!w.focused) {
+      const PaddleSetting peak = paddle_setting(motion.flap, false, *w.hs, w.tp, depth, g);
+      paddle_wave_warnings(where, *w.hs, peak, depth, false, warnings);
+    }
+    return motion;
+  }
+  if (!p.period || !p.wave_height) throw error("regular waves take wave_height and period");
+  if (!(*p.period > 0) || !(*p.wave_height > 0)) throw error("period and wave_height must be positive");
+  const PaddleSetting setting = paddle_setting(motion.flap, p.second_order, *p.wave_height, *p.period, depth, g);
+  motion.omega = setting.omega;
+  motion.stroke = setting.stroke;
+  motion.second_order_amplitude = setting.second_order_amplitude;
+  paddle_wave_warnings(where, *p.wave_height, setting, depth, p.second_order, warnings);
   return motion;
 }
 

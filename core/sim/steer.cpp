@@ -17,6 +17,9 @@ std::vector<std::string> steer_paddle(const Model& m, State& s, std::size_t padd
   if (!(wave_height > 0.0) || !(period > 0.0))
     throw std::invalid_argument("paddle " + std::to_string(paddle + 1) + ": wave_height and period must be positive");
   const PaddleMotion& p = *body->paddle;
+  if (!p.components.empty())
+    throw std::invalid_argument("paddle " + std::to_string(paddle + 1) +
+                                " makes an irregular sea (waves = {...}): its waves are not steered");
   const double depth = m.still_water_depth;
   const auto& a = m.gravity;  // 2D: a[2] is 0 (kept as hypot there: the 2D steered strokes stay as they were)
   const double g = m.dimension == 3 ? std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]) : std::hypot(a[0], a[1]);

@@ -22,7 +22,7 @@ std::string value_text(const Scene& s, const std::string& key) {
   if (key == "case.output_interval") return number_text(s.case_settings.output_interval);
   if (key == "case.end_time") return number_text(s.case_settings.end_time);
   if (const auto i = session::steered_paddle(key); i && *i < s.paddles.size())
-    return number_text(key.ends_with(".period") ? s.paddles[*i].period : s.paddles[*i].wave_height);
+    return number_text((key.ends_with(".period") ? s.paddles[*i].period : s.paddles[*i].wave_height).value_or(0.0));
   return "";
 }
 

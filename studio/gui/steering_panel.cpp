@@ -40,6 +40,10 @@ void StudioApp::paddle_steering() {
   if (st.paddles.empty()) return;
   const double depth = std::max(1e-3, editor_.scene().tank.water_depth);
   for (std::size_t i = 0; i < st.paddles.size(); ++i) {
+    if (!st.paddles[i].steerable) {
+      ImGui::TextDisabled("paddle%zu: an irregular sea (Tp %.4g s), not steered", i + 1, st.paddles[i].period);
+      continue;
+    }
     ImGui::PushID(static_cast<int>(i));
     double h = st.paddles[i].wave_height, t = st.paddles[i].period;
     const double h_lo = 0.001, h_hi = std::max(h, 0.5 * depth), t_lo = 0.2, t_hi = std::max(t, 10.0);

@@ -110,6 +110,16 @@ std::vector<std::string> scene_differences(const Scene& a, const Scene& b) {
     d.field(n + ".ramp", x.ramp, y.ramp);
     d.field(n + ".hinge_y", x.hinge_y, y.hinge_y);
     d.field(n + ".second_order", x.second_order, y.second_order);
+    d.field(n + ".waves.spectrum", x.waves.spectrum, y.waves.spectrum);
+    d.field(n + ".waves.hs", x.waves.hs, y.waves.hs);
+    d.field(n + ".waves.tp", x.waves.tp, y.waves.tp);
+    d.field(n + ".waves.gamma", x.waves.gamma, y.waves.gamma);
+    d.field(n + ".waves.seed", x.waves.seed, y.waves.seed);
+    d.field(n + ".waves.focused", x.waves.focused, y.waves.focused);
+    d.field(n + ".waves.amplitude", x.waves.amplitude, y.waves.amplitude);
+    d.field(n + ".waves.focus_x", x.waves.focus_x, y.waves.focus_x);
+    d.field(n + ".waves.focus_time", x.waves.focus_time, y.waves.focus_time);
+    d.field(n + ".waves.components", x.waves.components, y.waves.components);
   });
 
   d.list("damping_zones", a.damping_zones, b.damping_zones,

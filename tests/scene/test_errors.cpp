@@ -385,6 +385,56 @@ TEST(SceneErrors, GaugesAndProbesInsideTank) {
   }
 }
 
+// An irregular sea (waves = {...}) replaces wave_height and period; a random
+// sea takes hs, a focused group amplitude, focus_x and focus_time.
+TEST(SceneErrors, IrregularSeaKeys) {
+  const auto paddle = [](std::string_view keys) { return with_minimal("[[paddle]]\n" + std::string(keys)); };
+  {
+    const CaseError e = load_error(paddle("wave_height = 0.1\nperiod = 1\nwaves = { spectrum = \"jonswap\", hs = 0.1, tp = 1.5 }\n"));
+    EXPECT_EQ(e.key, "paddle[0].wave_height") << e.what();
+    EXPECT_EQ(e.line, 9) << e.what();
+    EXPECT_TRUE(contains(e.message, "'wave_height' does not apply with waves.spectrum = \"jonswap\"")) << e.what();
+  }
+  {
+    const CaseError e = load_error(paddle("waves = { spectrum = \"jonswap\", tp = 1.5 }\n"));
+    EXPECT_EQ(e.key, "paddle[0].waves.hs") << e.what();
+    EXPECT_TRUE(contains(e.message, "missing required key 'hs'")) << e.what();
+  }
+  {
+    const CaseError e = load_error(paddle("waves = { spectrum = \"pierson_moskowitz\", hs = 0.1 }\n"));
+    EXPECT_EQ(e.key, "paddle[0].waves.tp") << e.what();
+    EXPECT_TRUE(contains(e.message, "missing required key 'tp'")) << e.what();
+  }
+  {
+    const CaseError e = load_error(paddle("waves = { spectrum = \"pierson_moskowitz\", hs = 0.1, tp = 1.5, gamma = 2.0 }\n"));
+    EXPECT_EQ(e.key, "paddle[0].waves.gamma") << e.what();
+    EXPECT_TRUE(contains(e.message, "'gamma' does not apply when paddle[0].waves.spectrum = \"pierson_moskowitz\"")) << e.what();
+  }
+  {
+    const CaseError e = load_error(paddle("waves = { spectrum = \"jonswap\", hs = 0.1, tp = 1.5, focus_x = 1.0 }\n"));
+    EXPECT_EQ(e.key, "paddle[0].waves.focus_x") << e.what();
+    EXPECT_TRUE(contains(e.message, "is for a focused group")) << e.what();
+  }
+  {
+    const CaseError e = load_error(paddle("waves = { spectrum = \"jonswap\", focused = true, tp = 1.5, amplitude = 0.05, focus_x = 1.0 }\n"));
+    EXPECT_EQ(e.key, "paddle[0].waves.focus_time") << e.what();
+    EXPECT_TRUE(contains(e.message, "missing required key 'focus_time'")) << e.what();
+  }
+  {
+    const CaseError e = load_error(paddle("x = 0.5\nwaves = { spectrum = \"jonswap\", focused = true, tp = 1.5, amplitude = 0.05, focus_x = 0.3, focus_time = 9 }\n"));
+    EXPECT_EQ(e.key, "paddle[0].waves.focus_x") << e.what();
+    EXPECT_TRUE(contains(e.message, "beyond the paddle")) << e.what();
+  }
+  {
+    const CaseError e = load_error(paddle("waves = { spectrum = \"jonswap\", hs = 0.1, tp = 1.5, gamma = 0.5 }\n"));
+    EXPECT_EQ(e.key, "paddle[0].waves.gamma") << e.what();
+  }
+  {
+    const CaseError e = load_error(paddle("second_order = true\nwaves = { spectrum = \"jonswap\", hs = 0.1, tp = 1.5 }\n"));
+    EXPECT_EQ(e.key, "paddle[0].second_order") << e.what();
+  }
+}
+
 TEST(SceneErrors, WaveMakersAndBeachAlongTheTank) {
   {
     const CaseError e = load_error(with_minimal("[[paddle]]\nx = -0.1\nwave_height = 0.1\nperiod = 1\n"));

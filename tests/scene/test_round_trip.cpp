@@ -62,6 +62,33 @@ TEST(SceneRoundTrip, ExactNumbersAndEscapedStrings) {
   EXPECT_TRUE(std::signbit(back.fluid.gravity[0]));
 }
 
+// Paddles with an irregular sea (a random one, a focused group) and a regular one.
+TEST(SceneRoundTrip, IrregularSeas) {
+  const Scene s = load_case_string(test::with_minimal(R"([[paddle]]
+x = 0.2
+waves = { spectrum = "jonswap", hs = 0.05, tp = 1.25, gamma = 2.0, seed = 42, components = 100 }
+[[paddle]]
+type = "flap"
+x = 0.3
+waves = { spectrum = "pierson_moskowitz", focused = true, amplitude = 0.04, focus_x = 1.5, focus_time = 12.5, tp = 1.1 }
+[[paddle]]
+x = 0.4
+wave_height = 0.05
+period = 1.2
+)"), "irregular.toml");
+  ASSERT_EQ(s.paddles.size(), 3u);
+  EXPECT_EQ(s.paddles[0].waves.spectrum, SeaSpectrum::jonswap);
+  EXPECT_EQ(s.paddles[0].waves.seed, 42);
+  EXPECT_FALSE(s.paddles[0].wave_height.has_value());
+  EXPECT_TRUE(s.paddles[1].waves.focused);
+  EXPECT_EQ(s.paddles[1].waves.focus_time, 12.5);
+  EXPECT_EQ(s.paddles[2].waves.spectrum, SeaSpectrum::regular);
+  const std::string saved = save_case(s);
+  const Scene back = load_case_string(saved, "saved.toml");
+  EXPECT_TRUE(test::same_scene(s, back)) << saved;
+  EXPECT_EQ(save_case(back), saved);
+}
+
 // Keys for other shape types or models are not written (they would not load).
 TEST(SceneRoundTrip, OnlyKeysThatApplyAreWritten) {
   const Scene s = load_case_string(test::every_key_case, "every.toml");

@@ -102,8 +102,8 @@ TEST(SceneEditor, AddsPicksMovesAndDeletesPaddlesMooringsGaugesAndProbes) {
   EXPECT_EQ(*e.selection(), (Selection{ObjectKind::paddle, paddle}));
   // kh = pi/2 in 0.6 m of water: omega^2 = g k tanh(kh)
   const double k = 0.5 * std::numbers::pi / 0.6;
-  EXPECT_NEAR(e.scene().paddles[0].period, 2.0 * std::numbers::pi / std::sqrt(9.81 * k * std::tanh(k * 0.6)), 1e-12);
-  EXPECT_DOUBLE_EQ(e.scene().paddles[0].wave_height, 0.06);
+  EXPECT_NEAR(e.scene().paddles[0].period.value(), 2.0 * std::numbers::pi / std::sqrt(9.81 * k * std::tanh(k * 0.6)), 1e-12);
+  EXPECT_DOUBLE_EQ(e.scene().paddles[0].wave_height.value(), 0.06);
   const auto mooring = e.add_mooring(body, {1.2, 0.0});
   const MooringSpec& m = e.scene().moorings[mooring];
   EXPECT_EQ(m.body, "cylinder");
@@ -217,7 +217,7 @@ TEST(SceneEditor, AddsPicksMovesAndDeletesFlapsDampingZonesAndWaterBlocks) {
   EXPECT_EQ(*e.selection(), (Selection{ObjectKind::paddle, flap}));
   EXPECT_EQ(e.scene().paddles[flap].type, PaddleType::flap);
   EXPECT_DOUBLE_EQ(e.scene().paddles[flap].hinge_y, 0.0);
-  EXPECT_DOUBLE_EQ(e.scene().paddles[flap].wave_height, 0.06);
+  EXPECT_DOUBLE_EQ(e.scene().paddles[flap].wave_height.value(), 0.06);
   const auto zone = e.add_damping_zone(1.5);
   EXPECT_EQ(*e.selection(), (Selection{ObjectKind::damping_zone, zone}));
   EXPECT_DOUBLE_EQ(e.scene().damping_zones[zone].x[0], 1.5);

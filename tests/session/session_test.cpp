@@ -456,8 +456,8 @@ TEST(Session, SteersAPaddleLiveWithoutARestart) {
   ASSERT_EQ(after.paddles.size(), 1u);
   EXPECT_DOUBLE_EQ(after.paddles[0].period, 0.5);
   EXPECT_DOUBLE_EQ(after.paddles[0].wave_height, 0.03);
-  EXPECT_DOUBLE_EQ(s.scene().paddles[0].period, 0.5) << "the scene keeps the steered values (saving, reset)";
-  EXPECT_DOUBLE_EQ(s.scene().paddles[0].wave_height, 0.03);
+  EXPECT_DOUBLE_EQ(s.scene().paddles[0].period.value(), 0.5) << "the scene keeps the steered values (saving, reset)";
+  EXPECT_DOUBLE_EQ(s.scene().paddles[0].wave_height.value(), 0.03);
 
   s.start();
   const auto end = wait_for(s, [](const Frame& fr) { return fr.status.state == RunState::finished; }, 120s);
@@ -508,7 +508,7 @@ TEST(Session, ABadPaddleValueIsRefusedAndTheRunGoesOnAsItWas) {
   f = s.status();
   EXPECT_EQ(f.generation, before.generation);
   EXPECT_NE(f.message.find("paddle"), std::string::npos) << f.message;
-  EXPECT_DOUBLE_EQ(s.scene().paddles.at(0).period, 0.8);
+  EXPECT_DOUBLE_EQ(s.scene().paddles.at(0).period.value(), 0.8);
 }
 
 }  // namespace

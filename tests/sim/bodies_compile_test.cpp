@@ -7,7 +7,9 @@
 #include <numbers>
 
 #include "bodies/body_shape.hpp"
+#include "bodies/body_motion.hpp"
 #include "sim/sampling.hpp"
+#include "sim/steer.hpp"
 #include "sim/simulation.hpp"
 #include "test_scenes.hpp"
 
@@ -210,6 +212,50 @@ TEST(CompilePaddles, SteepWavesWarnAndUnsupportedOptionsAreRefused) {
   EXPECT_NO_THROW(compile(s));
   s.paddles[0].type = PaddleType::flap;
   EXPECT_THROW(compile(s), CompileError);
+}
+
+// An irregular sea: the paddle's law is the sum of its components' strokes
+// (waves/wave_components.hpp) for the sampled depth, under the ramp; a
+// focused group likewise; neither is steered.
+TEST(CompilePaddles, IrregularSeaMovesThePaddleByItsComponents) {
+  for (bool focused : {false, true}) {
+    Scene s = flume_with_paddle();
+    PaddleSpec& p = s.paddles[0];
+    p.wave_height.reset();
+    p.period.reset();
+    p.ramp = 1.0;
+    p.waves.spectrum = SeaSpectrum::jonswap;
+    p.waves.tp = 1.5;
+    p.waves.components = 64;
+    if (focused) {
+      p.waves.focused = true;
+      p.waves.amplitude = 0.05;
+      p.waves.focus_x = 3.0;
+      p.waves.focus_time = 10.0;
+    } else {
+      p.waves.hs = 0.08;
+    }
+    const Compiled c = compile(s);
+    const BodyModel& paddle = c.model.bodies[0];
+    ASSERT_TRUE(paddle.paddle.has_value());
+    ASSERT_EQ(paddle.paddle->components.size(), 64u);
+    EXPECT_EQ(paddle.paddle->stroke, 0.0);
+    // The components as the waves module makes them for this depth
+    const SpectrumSampling sampling{.peak_period = 1.5, .gamma = 3.3, .count = 64};
+    const double depth = c.model.still_water_depth, g = 9.81;
+    const std::vector<WaveComponent> sea = focused ? focused_group(sampling, 0.05, 3.0 - 0.3, 10.0, depth, g)
+                                                   : random_sea(sampling, 0.08, 1, depth, g);
+    const std::vector<StrokeComponent> strokes = paddle_strokes(sea, false, depth);
+    for (double t : {0.5, 2.0, 7.3}) {
+      BodyState b;
+      paddle_state(paddle, t, b);
+      const double r = t < 1.0 ? 0.5 * (1 - std::cos(std::numbers::pi * t)) : 1.0;
+      EXPECT_NEAR(b.position[0] - paddle.paddle->rest_position[0], r * stroke_at(strokes, t).x, 1e-12) << t;
+      if (t > 1.0) EXPECT_NEAR(b.velocity[0], stroke_at(strokes, t).rate, 1e-12) << t;
+    }
+    State st = c.state;
+    EXPECT_THROW(steer_paddle(c.model, st, 0, 0.1, 2.0), std::invalid_argument);
+  }
 }
 
 TEST(CompilePaddles, DampingZoneStillsTheWaterInIt) {

@@ -355,8 +355,8 @@ ramp = 0.2
   EXPECT_DOUBLE_EQ(st.paddles[0].period, 0.6);
   EXPECT_DOUBLE_EQ(st.paddles[0].wave_height, 0.025);
   // The editor keeps the steered values (a save has them) and sees no edit to send
-  EXPECT_DOUBLE_EQ(app.editor().scene().paddles[0].period, 0.6);
-  EXPECT_DOUBLE_EQ(app.editor().scene().paddles[0].wave_height, 0.025);
+  EXPECT_DOUBLE_EQ(app.editor().scene().paddles[0].period.value(), 0.6);
+  EXPECT_DOUBLE_EQ(app.editor().scene().paddles[0].wave_height.value(), 0.025);
   for (int k = 0; k < 3; ++k) ui.frame(app);
   app.session()->sync().wait();
   EXPECT_EQ(app.session()->status().generation, gen);

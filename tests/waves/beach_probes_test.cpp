@@ -193,7 +193,7 @@ TEST(Probes3d, MovedAKernelSupportOffTheWallsTheFloorAndTheBeach) {
 
 TEST(Probes, MovedOffAPaddleAtItsFurthestStroke) {
   Scene s = flume();
-  s.paddles = {PaddleSpec{}};
+  s.paddles = {PaddleSpec{.wave_height = 0.1, .period = 2.0}};
   s.paddles[0].x = 0.2;
   s.paddles[0].wave_height = 0.1;
   s.probes = {{"front", {0.25, 0.5}, ""}};
@@ -204,7 +204,7 @@ TEST(Probes, MovedOffAPaddleAtItsFurthestStroke) {
 
 TEST(Paddle, StrokeForTheSampledDepth) {
   Scene s = flume();
-  s.paddles = {PaddleSpec{}};
+  s.paddles = {PaddleSpec{.wave_height = 0.1, .period = 2.0}};
   s.paddles[0].wave_height = 0.2;
   s.paddles[0].period = 2.0;
   const Compiled c = compile(s);
@@ -225,7 +225,7 @@ TEST(Paddle, ASolidWallOfParticles) {
   // row, so water cannot get into it (a hollow paddle leaked and made waves
   // 24-30% low at dx 0.05).
   Scene s = flume();
-  s.paddles = {PaddleSpec{}};
+  s.paddles = {PaddleSpec{.wave_height = 0.1, .period = 2.0}};
   const Compiled c = compile(s);
   const int layers = wall_layers(0.05, c.model.support_radius);
   const BodyModel& paddle = c.model.bodies.back();
@@ -255,7 +255,7 @@ TEST(Madsen1971, SecondOrderAmplitude) {
 TEST(Madsen1971, PaddleMovesWithTheSecondHarmonic) {
   Scene s = flume();
   s.tank.water_depth = 0.5;
-  s.paddles = {PaddleSpec{}};
+  s.paddles = {PaddleSpec{.wave_height = 0.1, .period = 2.0}};
   s.paddles[0].wave_height = 0.1;
   s.paddles[0].second_order = true;
   const Compiled c = compile(s);
