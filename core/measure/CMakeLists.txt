@@ -12,6 +12,7 @@ add_library(flotsam_measure STATIC
   wall_sensor.cpp
   wave_gauge.cpp
   wave_record.cpp
+  wave_spectrum.cpp
   water_height.cpp
   signal_spread.cpp
 )
