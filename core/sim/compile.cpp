@@ -177,8 +177,8 @@ Compiled compile(const Scene& scene) {
   }
   if (!configure_grid(s.grid, m.dimension, grid_lower, grid_upper, static_cast<Real>(m.support_radius),
                       m.periodic)) {
-    throw CompileError("a periodic direction of the tank must be at least 3 kernel supports (" +
-                       std::to_string(3 * m.support_radius) + " m) long");
+    throw CompileError("a periodic direction of the tank must be at least 2 kernel supports (" +
+                       std::to_string(2 * m.support_radius) + " m) long");
   }
 
   // Stage list for this scene.

@@ -23,7 +23,14 @@ bool configure_grid(NeighbourGrid& grid, int dimension, std::array<Real, 3> lowe
     const Real extent = upper[d] - lower[d];
     int n = static_cast<int>(std::floor(extent / support_radius * (1 + 1e-12)));  // 0.6/0.2 is 2.999...
     if (periodic[d]) {
-      if (n < 3) return false;  // the 3-cell stencil would see a cell twice
+      // Two cells at least. With two, the 3-cell stencil visits the other
+      // cell twice, once on each side, with shifts a period apart: the two
+      // images of a neighbour are a period >= 2 supports apart, so at most
+      // one of them is within the support of any particle, and each pair is
+      // counted once by the callers' distance cut (r^2 < (2h)^2). With one
+      // cell a particle and the two images of a neighbour could all be
+      // within the support. Three or more cells take the same path as before.
+      if (n < 2) return false;
       grid.period[d] = extent;
     } else {
       n = std::max(n, 1);

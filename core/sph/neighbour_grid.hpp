@@ -32,8 +32,10 @@ struct NeighbourGrid {
 
 // Lay the grid over [lower, upper] in `dimension` directions (the third
 // components are ignored in 2D); in a periodic direction the grid spans
-// exactly [lower, lower + period] with a whole number of cells (at least 3).
-// Returns false if a periodic direction is shorter than 3 support radii.
+// exactly [lower, lower + period] with a whole number of cells (at least 2:
+// with 2 the stencil sees the other cell on both sides, with shifts a period
+// apart, and only one of the two images can be within a support radius).
+// Returns false if a periodic direction is shorter than 2 support radii.
 bool configure_grid(NeighbourGrid& grid, int dimension, std::array<Real, 3> lower, std::array<Real, 3> upper,
                     Real support_radius, std::array<bool, 3> periodic);
 // 2D.
@@ -60,8 +62,10 @@ void sort_by_cell(NeighbourGrid& grid, const std::vector<Real>& x, const std::ve
 // block when they are equal, 4 x 3 (x 3) for two neighbouring cells); a
 // neighbour j of the run is at (x[j] + shift_x, y[j] + shift_y, z[j] +
 // shift_z) as seen from the cells (shift_z = 0 in 2D). The order of the calls
-// is fixed. In a periodic x direction the span must be narrower than the grid
-// less two cells (no cell seen twice). D: the grid's dimension.
+// is fixed. In a periodic direction a cell can come twice (a grid two cells
+// across, or a span wrapping onto its own row), each time with a shift a
+// period apart: the caller's distance cut (r < support <= period / 2) keeps
+// at most one of the two images. D: the grid's dimension.
 template <int D, class F>
 inline void for_each_neighbour_run(const NeighbourGrid& grid, std::uint32_t first_cell, std::uint32_t last_cell,
                                    F&& f) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <random>
 #include <set>
 #include <tuple>
@@ -108,11 +109,22 @@ TEST(NeighbourGrid, FarAwayAndNaNPointsGoToEdgeCells) {
   EXPECT_EQ(g.cell_start.back(), 5u);
 }
 
-TEST(NeighbourGrid, PeriodicNeedsThreeCells) {
+// A periodic direction takes two cells or more: one cell (a period under
+// two supports) is refused, two are taken (0.4 / 0.2 and 0.5 / 0.2), three
+// as before.
+TEST(NeighbourGrid, PeriodicNeedsTwoCells) {
   NeighbourGrid g;
-  EXPECT_FALSE(configure_grid(g, {0.0, 0.0}, {0.5, 1.0}, 0.2, {true, false}));
+  EXPECT_FALSE(configure_grid(g, {0.0, 0.0}, {0.39, 1.0}, 0.2, {true, false}));
+  EXPECT_TRUE(configure_grid(g, {0.0, 0.0}, {0.4, 1.0}, 0.2, {true, false}));
+  EXPECT_EQ(g.cells[0], 2);
+  EXPECT_TRUE(configure_grid(g, {0.0, 0.0}, {1.0, 0.5}, 0.2, {false, true}));
+  EXPECT_EQ(g.cells[1], 2);
+  EXPECT_DOUBLE_EQ(g.cell_size[1], 0.25);
   EXPECT_TRUE(configure_grid(g, {0.0, 0.0}, {0.6, 1.0}, 0.2, {true, false}));
   EXPECT_EQ(g.cells[0], 3);
+  EXPECT_FALSE(configure_grid(g, 3, {0.0, 0.0, 0.0}, {1.0, 0.39, 1.0}, 0.2, {false, true, false}));
+  EXPECT_TRUE(configure_grid(g, 3, {0.0, 0.0, 0.0}, {1.0, 0.4, 1.0}, 0.2, {false, true, false}));
+  EXPECT_EQ(g.cells[1], 2);
 }
 
 // A span of two neighbouring cells (the interaction's blocks) visits each
@@ -293,6 +305,81 @@ TEST_P(GridSpan3D, TwoCellsVisitTheUnionOfTheirBlocksOnce) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Periodicity, GridSpan3D, kPeriodic3);
+
+// How many times each pair within `radius` is met through the grid (every
+// visit counted, a particle's own periodic images included), 2D or 3D.
+std::map<Pair, int> grid_pair_counts(NeighbourGrid& g, const std::vector<Real>& x, const std::vector<Real>& y,
+                                     const std::vector<Real>& z, Real radius) {
+  std::vector<std::uint32_t> order;
+  sort_by_cell(g, x, y, z, order);
+  const std::size_t n = x.size();
+  std::vector<Real> sx(n), sy(n), sz(n, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    sx[k] = x[order[k]]; sy[k] = y[order[k]];
+    if (!z.empty()) sz[k] = z[order[k]];
+  }
+  std::map<Pair, int> count;
+  auto visit = [&](std::uint32_t i, std::uint32_t b, std::uint32_t e, Real shx, Real shy, Real shz) {
+    for (std::uint32_t j = b; j < e; ++j) {
+      const Real dx = sx[i] - (sx[j] + shx), dy = sy[i] - (sy[j] + shy), dz = sz[i] - (sz[j] + shz);
+      const Real r2 = dx * dx + dy * dy + dz * dz;
+      if (r2 > 0 && r2 < radius * radius) ++count[{order[i], order[j]}];  // r2 > 0: i itself, unshifted
+    }
+  };
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (g.dimension == 3)
+      for_each_neighbour_run<3>(g, g.cell_of[i], [&](std::uint32_t b, std::uint32_t e, Real shx, Real shy,
+                                                    Real shz) { visit(i, b, e, shx, shy, shz); });
+    else
+      for_each_neighbour_run<2>(g, g.cell_of[i], [&](std::uint32_t b, std::uint32_t e, Real shx, Real shy,
+                                                    Real shz) { visit(i, b, e, shx, shy, shz); });
+  }
+  return count;
+}
+
+// Periodic directions only two cells across (configure_grid takes two): the
+// 3-cell stencil then meets the other cell on both sides, with shifts a
+// period apart. Each brute-force (minimum-image) pair must be met exactly
+// once and no particle its own image, for a period of exactly 2 supports
+// (the tightest: the two images of a neighbour are 2 supports apart) and of
+// 2.5. Fails if configure_grid refuses two cells, or if a pair were counted
+// twice through its two images (a grid of one cell would: period < 2 supports).
+class GridTwoCellPeriod : public ::testing::TestWithParam<std::array<bool, 3>> {};
+
+TEST_P(GridTwoCellPeriod, EachPairMetOnce) {
+  const std::array<bool, 3> periodic = GetParam();
+  for (const Real radius : {Real(0.225), Real(0.18)}) {  // 0.45 = 2 supports, 2.5 supports
+    const std::array<Real, 3> size{1.0, 0.45, 0.45};
+    std::vector<Real> x, y, z;
+    random_points_3d(600, 19, x, y, z);
+    for (Real& v : y) v *= Real(0.75);  // [0, 0.6) -> [0, 0.45)
+    NeighbourGrid g3;
+    ASSERT_TRUE(configure_grid(g3, 3, {0.0, 0.0, 0.0}, size, radius, periodic));
+    for (int d = 1; d < 3; ++d) EXPECT_EQ(g3.cells[d], 2) << d;
+    const auto b3 = brute_pairs_3d(x, y, z, radius, periodic, size);
+    EXPECT_GT(b3.size(), 20000u);  // about 70 neighbours each at 0.18
+    std::set<Pair> found3;
+    for (const auto& [pair, times] : grid_pair_counts(g3, x, y, z, radius)) {
+      EXPECT_EQ(times, 1) << pair.first << ", " << pair.second << " at radius " << radius;
+      found3.insert(pair);
+    }
+    EXPECT_EQ(found3, b3) << "radius " << radius;
+
+    // 2D: x and y with x's and y's periodicity (y two cells across).
+    NeighbourGrid g2;
+    ASSERT_TRUE(configure_grid(g2, {0.0, 0.0}, {size[0], size[1]}, radius, {periodic[0], periodic[1]}));
+    EXPECT_EQ(g2.cells[1], 2);
+    const auto b2 = brute_pairs(x, y, radius, {periodic[0], periodic[1]}, {size[0], size[1]});
+    std::set<Pair> found2;
+    for (const auto& [pair, times] : grid_pair_counts(g2, x, y, {}, radius)) {
+      EXPECT_EQ(times, 1) << pair.first << ", " << pair.second << " at radius " << radius << " (2D)";
+      found2.insert(pair);
+    }
+    EXPECT_EQ(found2, b2) << "radius " << radius << " (2D)";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Periodicity, GridTwoCellPeriod, kPeriodic3);
 
 // 3D: points far outside the grid, infinite or NaN in z (or x, y) go to the
 // nearest edge layer (NaN: layer 0), with no int overflow (UBSan in the asan
