@@ -225,8 +225,50 @@ MeshMassProperties solid_properties_3d(const BodyShape3D& s) {
   return m;
 }
 
+namespace {
+
+// A cylinder's particles: slices across its axis, round(L / spacing) of them
+// at (j + 1/2) L / n along it, each the 2D circle's rings (body_shape.hpp,
+// sample_body_particles: the same particles as a 2D disc of that radius, so
+// that a cylinder spanning a flume section's period is the 2D section's
+// body in every slice). Slices within `layers` spacings of an end are whole
+// discs (every ring to the centre: the end's solid layers); the others
+// `layers` rings. 2D's (x, y) go to (e1, e2), e1 the body x (or y, for an
+// axis along x) made normal to the axis, e2 = e1 x axis: for an axis along
+// y, 2D x and y (up) are 3D x and z.
+std::vector<Vec3d> sample_cylinder_particles(const BodyShape3D& s, double spacing, int layers) {
+  const Vec3d a = s.axis;
+  Vec3d e1 = std::abs(a[0]) < 0.9 ? Vec3d{1.0, 0.0, 0.0} : Vec3d{0.0, 1.0, 0.0};
+  const double along = e1[0] * a[0] + e1[1] * a[1] + e1[2] * a[2];
+  for (int d = 0; d < 3; ++d) e1[d] -= along * a[d];
+  const double n1 = std::sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
+  for (double& c : e1) c /= n1;
+  const Vec3d e2{e1[1] * a[2] - e1[2] * a[1], e1[2] * a[0] - e1[0] * a[2], e1[0] * a[1] - e1[1] * a[0]};
+  BodyShape disc;
+  disc.circle = true;
+  disc.radius = s.radius;
+  const int all_rings = static_cast<int>(std::ceil(s.radius / spacing)) + 1;
+  const std::vector<Vec2d> rings = sample_body_particles(disc, spacing, layers);
+  const std::vector<Vec2d> whole = sample_body_particles(disc, spacing, all_rings);
+  const int slices = std::max(1, static_cast<int>(std::lround(s.length / spacing)));
+  const double step = s.length / slices;
+  std::vector<Vec3d> out;
+  for (int j = 0; j < slices; ++j) {
+    const double t = -0.5 * s.length + (j + 0.5) * step;                   // along the axis, m
+    const double to_end = std::min(j + 0.5, slices - j - 0.5) * step;      // to the nearer end, m
+    for (const Vec2d& q : to_end < layers * spacing ? whole : rings) {
+      out.push_back({t * a[0] + q[0] * e1[0] + q[1] * e2[0], t * a[1] + q[0] * e1[1] + q[1] * e2[1],
+                     t * a[2] + q[0] * e1[2] + q[1] * e2[2]});
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<Vec3d> sample_body_particles_3d(const BodyShape3D& s, double spacing, int layers) {
   if (s.type == ShapeType::mesh) return sample_mesh_particles(*s.mesh, spacing, layers);
+  if (s.type == ShapeType::cylinder) return sample_cylinder_particles(s, spacing, layers);
   if (s.type == ShapeType::sphere) {
     // Concentric spheres at (k + 1/2) spacing inside, as the 2D circle's rings
     // (round_layers.hpp): the outer layer half a spacing inside the true surface

@@ -55,7 +55,10 @@ MeshMassProperties solid_properties_3d(const BodyShape3D& shape);
 
 // Boundary particles, body frame: a sphere's on `layers` concentric spheres
 // at (k + 1/2) spacing inside its surface, about a spacing apart on each
-// (round_layers.hpp, the 2D circle's rule); every other shape's the cubic
+// (round_layers.hpp, the 2D circle's rule); a cylinder's in slices across
+// its axis, each the 2D circle's rings (whole discs within `layers` spacings
+// of an end), so that a cylinder along y spanning a periodic section has in
+// every slice the 2D disc's particles; every other shape's the cubic
 // lattice over the bounds in `layers` shells inside the surface, the
 // outermost within a spacing of it (half a spacing on faces a whole number of
 // spacings from the bounds' lower corner): lattice_shell.hpp, mesh_particles.hpp.

@@ -136,7 +136,14 @@ void compile_paddles_3d(const Scene& scene, int layers, Model& m, State& s, std:
                               g, m.warnings);
     bm.paddle->drive = i;
     s.paddles.push_back(compiled_drive(*bm.paddle));
-    follow_paddle_law_3d(bm, s.paddles, 0.0, b.three_d);  // at rest at t = 0 (the ramp starts from rest)
+    follow_paddle_law_3d(bm, s.paddles, 0.0, b.three_d);  // the law's pose at t = 0
+    // At rest at t = 0, as a 2D paddle (compile_bodies.cpp: its state starts
+    // at the spec's zero velocity, and the law sets the velocity from the
+    // first step's first stage on). With a ramp the law's velocity at t = 0
+    // is zero anyway; without one it is not, and the 3D section's first force
+    // evaluation would see the paddle moving where the 2D flume's sees it at rest.
+    b.three_d.velocity = {0.0, 0.0, 0.0};
+    b.three_d.angular_velocity = {0.0, 0.0, 0.0};
     m.bodies.push_back(std::move(bm));
     s.bodies.push_back(b);
   }

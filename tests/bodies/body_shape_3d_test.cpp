@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <stdexcept>
 
@@ -102,6 +103,53 @@ TEST(BodyShape3D, SphereAndCylinderOnAnAxis) {
                  return z;
                }()),
                std::invalid_argument);
+}
+
+// A cylinder along y is sampled in slices across y, each the 2D disc's
+// particles (x, z) = 2D (x, y): a cylinder spanning a flume section's
+// period is the 2D section's body in every slice. D = 0.5 at dx 0.1 (the
+// moored buoy's CI size), 4 layers: 0.8 m long, all 8 slices within 4
+// spacings of an end, so whole discs, as the 2D disc (its 4 rings reach the
+// centre); 2 m long with 2 layers: the 2 end slices at each end whole, the
+// 16 between 2 rings. Fails if the cylinder is cut from a lattice again (the
+// 3D buoy then had 21 particles per slice against the 2D disc's 20).
+TEST(BodyShape3D, CylinderSlicesAreTheTwoDimensionalDisc) {
+  ShapeSpec c;
+  c.type = ShapeType::cylinder;
+  c.diameter = 0.5;
+  c.length = 0.8;
+  c.axis = {0.0, 1.0, 0.0};
+  BodyShape disc;
+  disc.circle = true;
+  disc.radius = 0.25;
+  auto slices = [](const std::vector<Vec3d>& p) {
+    std::map<long, std::vector<std::pair<double, double>>> by_y;  // slice (y in mm) -> sorted (x, z)
+    for (const Vec3d& q : p) by_y[std::lround(q[1] * 1000)].emplace_back(q[0], q[2]);
+    for (auto& [y, pts] : by_y) std::sort(pts.begin(), pts.end());
+    return by_y;
+  };
+  auto as_pairs = [](const std::vector<Vec2d>& p) {
+    std::vector<std::pair<double, double>> out;
+    for (const Vec2d& q : p) out.emplace_back(q[0], q[1]);
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  const auto whole = as_pairs(sample_body_particles(disc, 0.1, 4));
+  ASSERT_EQ(whole.size(), 20u);  // rings of 13 and 6, the centre
+  const auto short_slices = slices(sample_body_particles_3d(make_body_shape_3d(c), 0.1, 4));
+  ASSERT_EQ(short_slices.size(), 8u);
+  for (const auto& [y, pts] : short_slices) {
+    EXPECT_EQ(std::abs(y) % 100, 50) << y;  // at (j + 1/2) dx - L/2
+    EXPECT_EQ(pts, whole) << "slice at y = " << y << " mm";
+  }
+
+  c.length = 2.0;
+  const auto rings = as_pairs(sample_body_particles(disc, 0.1, 2));
+  const auto full = as_pairs(sample_body_particles(disc, 0.1, 10));
+  ASSERT_LT(rings.size(), full.size());
+  const auto long_slices = slices(sample_body_particles_3d(make_body_shape_3d(c), 0.1, 2));
+  ASSERT_EQ(long_slices.size(), 20u);
+  for (const auto& [y, pts] : long_slices) EXPECT_EQ(pts, std::abs(y) > 800 ? full : rings) << y;
 }
 
 // The wedge as a closed triangle mesh (its outline extruded along y), for Eberly's integrals.

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <string>
 
 #include "sim/simulation.hpp"
 #include "test_scenes.hpp"
@@ -89,6 +90,24 @@ TEST(Compile, PeriodicLatticeFitsThePeriod) {
   EXPECT_EQ(c.model.initial_fluid, 51u * 25u);
   // No side walls in a periodic x direction: walls are the bottom layers only.
   EXPECT_EQ(c.model.initial_wall, 50u * 3u);
+}
+
+// A periodic direction needs two kernel supports (2 x 2h = 0.26 m here):
+// 0.2 m is refused with a message that names the least length, 0.3 m (two
+// neighbour cells) compiles.
+TEST(Compile, PeriodicDirectionNeedsTwoKernelSupports) {
+  Scene s = small_tank();
+  s.tank.periodic = {true, false};
+  s.tank.size = {0.2, 0.8};
+  try {
+    compile(s);
+    ADD_FAILURE() << "a periodic tank 0.2 m long compiled";
+  } catch (const CompileError& e) {
+    EXPECT_NE(std::string(e.what()).find("at least 2 kernel supports (0.26"), std::string::npos) << e.what();
+  }
+  s.tank.size = {0.3, 0.8};
+  const Compiled c = compile(s);
+  EXPECT_EQ(c.state.grid.cells[0], 2);
 }
 
 TEST(Compile, HexagonalLatticeKeepsAreaPerParticle) {

@@ -132,6 +132,29 @@ TEST(Paddles3D, PistonFollowsItsLaw) {
   }
 }
 
+// Without a ramp the law's velocity at t = 0 is S omega / 2, not zero; the
+// paddle still starts at rest, in 3D as in 2D (the 2D state starts at the
+// spec's zero velocity, its particles with it), and moves at the law's
+// velocity from the first step on. Fails if the 3D paddle starts at the
+// law's velocity: a 3D section's first force evaluation then saw the piston
+// moving where the 2D flume's saw it at rest.
+TEST(Paddles3D, PistonWithoutARampStartsAtRestAsInTwoDimensions) {
+  Scene section = flume_section(PaddleType::piston), flat = flume_2d();
+  section.paddles[0].ramp = 0.0;
+  flat.paddles[0].ramp = 0.0;
+  const Compiled c = compile(section), f = compile(flat);
+  EXPECT_EQ(f.state.bodies[0].velocity, (Vec2d{0.0, 0.0}));
+  EXPECT_EQ(c.state.bodies[0].three_d.velocity, (Vec3d{0.0, 0.0, 0.0}));
+  const double x0 = c.state.bodies[0].three_d.position[0];
+  EXPECT_NEAR(x0, f.state.bodies[0].position[0], 1e-12);  // the same pose
+  for (std::size_t i = 0; i < c.state.particles.size(); ++i) {
+    if (c.state.particles.kind[i] == ParticleKind::body) EXPECT_EQ(c.state.particles.vx[i], 0.0);
+  }
+  BodyState3D at_zero = c.state.bodies[0].three_d;
+  ASSERT_TRUE(follow_paddle_law_3d(c.model.bodies[0], c.state.paddles, 0.0, at_zero));
+  EXPECT_GT(at_zero.velocity[0], 0.1);  // the law's S omega / 2 (about 0.27 m/s)
+}
+
 TEST(Paddles3D, FlapPitchesAboutItsHingeOnTheFloor) {
   Compiled c = compile(flume_section(PaddleType::flap));
   const BodyModel& b = c.model.bodies[0];

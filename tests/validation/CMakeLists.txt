@@ -65,6 +65,15 @@ flotsam_add_test(waves_validation_3d_tests
   LABELS long)
 target_compile_definitions(waves_validation_3d_tests PRIVATE
   FLOTSAM_VALIDATION_OUT="${PROJECT_BINARY_DIR}/validation")
+# Validation 6 of issue 18 at CI size: the moored buoy in a 3D section
+# against the 2D case, both on a 3.7 m flume at dx 0.1 to 6 s
+# (moored_buoy_3d_test.cpp; the case as committed is moored_buoy_3d_long_test.cpp).
+flotsam_add_test(waves_validation_3d_buoy_tests
+  SOURCES validation_support.cpp waves_support.cpp moored_buoy_3d_test.cpp
+  LIBS flotsam_measure flotsam_scene
+  LABELS validation)
+target_compile_definitions(waves_validation_3d_buoy_tests PRIVATE
+  FLOTSAM_VALIDATION_OUT="${PROJECT_BINARY_DIR}/validation")
 flotsam_add_test(waves_validation_3d_long_tests
   SOURCES validation_support.cpp waves_support.cpp flume_section_3d_long_test.cpp moored_buoy_3d_long_test.cpp
   LIBS flotsam_measure flotsam_scene
