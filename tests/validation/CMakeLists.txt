@@ -54,11 +54,12 @@ target_compile_definitions(waves_validation_long_tests PRIVATE
   FLOTSAM_VALIDATION_OUT="${PROJECT_BINARY_DIR}/validation")
 
 # The flume as a 3D section (issue 18; cases/flume-section-3d.toml, periodic
-# in y) against the 2D flume at equal spacing: a short flume at dx 0.1 to
-# 1.2 s (CI-sized, but "long" until it meets its 3% at the gauge by the
-# piston: docs/validation.md), as
-# committed (dx 0.05, 14 s) under label "long", with the moored buoy in the
-# section (cases/moored-buoy-3d.toml, validation 6: hours of 3D; docs/validation.md).
+# in y) against the 2D flume at equal spacing: a short flume to 1.2 s at dx
+# 0.1 (not met: +5.9% at the gauge by the piston) and at dx 0.05 (met), both
+# "long" (minutes of 3D each, no room in CI beside the moored buoy below:
+# docs/validation.md); as committed (dx 0.05, 14 s) under label "long", with
+# the moored buoy in the section (cases/moored-buoy-3d.toml, validation 6:
+# hours of 3D).
 flotsam_add_test(waves_validation_3d_tests
   SOURCES validation_support.cpp waves_support.cpp flume_section_3d_test.cpp
   LIBS flotsam_measure flotsam_scene
