@@ -148,7 +148,8 @@ TEST(Paddles3D, PistonWithoutARampStartsAtRestAsInTwoDimensions) {
   const double x0 = c.state.bodies[0].three_d.position[0];
   EXPECT_NEAR(x0, f.state.bodies[0].position[0], 1e-12);  // the same pose
   for (std::size_t i = 0; i < c.state.particles.size(); ++i) {
-    if (c.state.particles.kind[i] == ParticleKind::body) EXPECT_EQ(c.state.particles.vx[i], 0.0);
+    if (c.state.particles.kind[i] != ParticleKind::body) continue;
+    EXPECT_EQ(c.state.particles.vx[i], 0.0) << i;
   }
   BodyState3D at_zero = c.state.bodies[0].three_d;
   ASSERT_TRUE(follow_paddle_law_3d(c.model.bodies[0], c.state.paddles, 0.0, at_zero));

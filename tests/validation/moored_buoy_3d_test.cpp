@@ -6,8 +6,9 @@
 // - the flume 3.7 m long: the buoy 1.25 m from the piston (x = 1.45 m), the
 //   beach's toe and a damping zone from x = 2.45 m to the far wall;
 // - the paddle's ramp 1 s (the case: 2 s), to t = 6 s;
-// - the buoy at z = 1.008 m, the still-water level as sampled at dx 0.1
-//   (11 hexagonal rows 0.0919 m apart, less compression);
+// - the buoy at z = 1.008 m: the still-water level as sampled at dx 0.1
+//   (11 hexagonal rows 0.0919 m apart: 1.0098 m, printed) less about 2 mm
+//   of compression under the water's weight;
 // - the 3D section 0.8 m wide, periodic in y: 2 neighbour cells of 2 h =
 //   0.4 m (the least the periodic grid takes, sph/neighbour_grid.hpp), 8
 //   particles across; the buoy 0.8 m long, spanning the period; the line's
@@ -19,6 +20,8 @@
 // 1 s). Not the zero up-crossings of the long test: at dx 0.1 the force's
 // pressure noise (tens of N/m from frame to frame) makes extra crossings in
 // the 2D record, where the 3D force, a sum over 8 slices, is smoother.
+// Measured (docs/validation.md): 2D 98.4 N/m, 3D 95.5 N/m (-2.9%); about
+// 400 CPU-s for the pair (5,736 3D particles, about 6,900 steps).
 // The full case at dx 0.05 is moored_buoy_3d_long_test.cpp (label long).
 #include <gtest/gtest.h>
 
