@@ -41,7 +41,7 @@ struct PaddleMotion {
   std::size_t drive = 0;          // its PaddleDrive: State::paddles[drive]
   // An irregular sea's components (waves/wave_components.hpp), added to the
   // drive's law (whose stroke is then 0); empty for regular waves.
-  std::vector<StrokeComponent> components;  // [components] omega rad/s, S_n/2 m, phase rad
+  std::vector<StrokeComponent> components{};  // [components] omega rad/s, S_n/2 m, phase rad
 };
 
 // The 3D parts of a body (3D runs; empty in 2D): docs/bodies.md "3D bodies".

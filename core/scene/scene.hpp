@@ -206,8 +206,8 @@ struct PaddleSpec {
   double ramp = 2.0;         // s
   double hinge_y = 0.0;      // flap hinge height, m
   bool second_order = false; // Madsen 1971 correction
-  std::string source_location;
-  WavesSpec waves;         // an irregular sea (last: {type, x, ...} initialisers stay as they were)
+  std::string source_location{};
+  WavesSpec waves{};         // an irregular sea (last: {type, x, ...} initialisers stay as they were)
 };
 
 // [[damping_zone]]

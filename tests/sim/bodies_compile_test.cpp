@@ -251,7 +251,9 @@ TEST(CompilePaddles, IrregularSeaMovesThePaddleByItsComponents) {
       paddle_state(paddle, t, b);
       const double r = t < 1.0 ? 0.5 * (1 - std::cos(std::numbers::pi * t)) : 1.0;
       EXPECT_NEAR(b.position[0] - paddle.paddle->rest_position[0], r * stroke_at(strokes, t).x, 1e-12) << t;
-      if (t > 1.0) EXPECT_NEAR(b.velocity[0], stroke_at(strokes, t).rate, 1e-12) << t;
+      if (t > 1.0) {
+        EXPECT_NEAR(b.velocity[0], stroke_at(strokes, t).rate, 1e-12) << t;
+      }
     }
     State st = c.state;
     EXPECT_THROW(steer_paddle(c.model, st, 0, 0.1, 2.0), std::invalid_argument);
