@@ -23,7 +23,7 @@ namespace flotsam::record {
 inline constexpr std::size_t kStateFields = 16;           // particles rates bodies paddles memory time dt step removed | grid order scratch_real scratch_kind scratch_id body_acceleration body_acceleration_3d
 inline constexpr std::size_t kParticleArraysFields = 11;  // dimension (from the scene) x y z vx vy vz density pressure kind id
 inline constexpr std::size_t kIntegratorMemoryFields = 7; // x y z vx vy vz density
-inline constexpr std::size_t kFluidRatesFields = 21;      // ax ay az density_rate txx txy tyy txz tyz tzz shift_x shift_y shift_z max_acceleration max_viscous_rate | pressure_term volume fluid_weight blocks sps_over_density pair_copies
+inline constexpr std::size_t kFluidRatesFields = 22;      // ax ay az density_rate txx txy tyy txz tyz tzz shift_x shift_y shift_z max_acceleration max_viscous_rate | pressure_term volume fluid_weight blocks sps_over_density density_gradient pair_copies
 inline constexpr std::size_t kBodyStateFields = 15;       // every one (21 doubles in body_values, three_d)
 inline constexpr std::size_t kBodyState3DFields = 14;     // every one (44 doubles in body_values_3d)
 inline constexpr std::size_t kPaddleDriveFields = 12;     // every one (12 doubles)

@@ -25,7 +25,7 @@ MemoryUse memory_use(const Model& model, const State& state) {
   const FluidRates& r = state.rates;
   m.rates = bytes_of(r.ax, r.ay, r.az, r.density_rate, r.txx, r.txy, r.tyy, r.txz, r.tyz, r.tzz, r.shift_x,
                      r.shift_y, r.shift_z, r.pressure_term,
-                     r.volume, r.fluid_weight, r.blocks, r.sps_over_density, r.pair_copies);
+                     r.volume, r.fluid_weight, r.blocks, r.sps_over_density, r.density_gradient, r.pair_copies);
   const IntegratorMemory& i = state.memory;
   m.integrator = bytes_of(i.x, i.y, i.z, i.vx, i.vy, i.vz, i.density);
   m.neighbours = bytes_of(state.grid.cell_start, state.grid.cell_of, state.grid.count, state.order,

@@ -20,7 +20,7 @@ TEST(MemoryUse, ListsEveryFieldOfTheState) {
   EXPECT_EQ(field_count<State>(), 16u);
   EXPECT_EQ(field_count<ParticleArrays>(), 11u);
   EXPECT_EQ(field_count<IntegratorMemory>(), 7u);
-  EXPECT_EQ(field_count<FluidRates>(), 21u);
+  EXPECT_EQ(field_count<FluidRates>(), 22u);
   EXPECT_EQ(field_count<NeighbourGrid>(), 9u);
 }
 
