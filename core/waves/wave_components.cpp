@@ -25,6 +25,7 @@ void check(const SpectrumSampling& s) {
 struct Samples {
   std::vector<double> frequency, shape;  // [count] Hz, (shape units)
   double df = 0.0;                       // Hz
+  double area = 0.0;                     // sum of shape df (the scale C = m0 / area)
 };
 Samples sample(const SpectrumSampling& s) {
   check(s);
@@ -36,6 +37,7 @@ Samples sample(const SpectrumSampling& s) {
     const double f = s.lowest * fp + (n + 0.5) * out.df;
     out.frequency.push_back(f);
     out.shape.push_back(jonswap_shape(f, fp, gamma));
+    out.area += out.shape.back() * out.df;
   }
   return out;
 }
@@ -52,9 +54,7 @@ std::vector<WaveComponent> random_sea(const SpectrumSampling& s, double hs, std:
   if (!(hs > 0)) throw std::invalid_argument("significant wave height must be positive");
   const Samples p = sample(s);
   // a_n = sqrt(2 S_n df), scaled so that sum a_n^2 / 2 = m0 = Hs^2 / 16
-  double sum = 0.0;
-  for (double v : p.shape) sum += v * p.df;
-  const double scale = hs * hs / 16.0 / sum;  // C: S = C shape
+  const double scale = hs * hs / 16.0 / p.area;  // C: S = C shape
   std::mt19937_64 rng(seed);
   std::vector<WaveComponent> out;
   for (std::size_t n = 0; n < p.frequency.size(); ++n) {
@@ -68,14 +68,12 @@ std::vector<WaveComponent> focused_group(const SpectrumSampling& s, double crest
                                          double focus_time, double depth, double g) {
   if (!(crest > 0)) throw std::invalid_argument("focused crest amplitude must be positive");
   const Samples p = sample(s);
-  double sum = 0.0;
-  for (double v : p.shape) sum += v * p.df;
   std::vector<WaveComponent> out;
   for (std::size_t n = 0; n < p.frequency.size(); ++n) {
     const double omega = kTwoPi * p.frequency[n];
     const double k = wavenumber(omega, depth, g);
     // a_n = A S_n df / sum S df; crests meet at (x_f, t_f)
-    out.push_back({omega, crest * p.shape[n] * p.df / sum, k * focus_distance - omega * focus_time, k});
+    out.push_back({omega, crest * p.shape[n] * p.df / p.area, k * focus_distance - omega * focus_time, k});
   }
   return out;
 }
