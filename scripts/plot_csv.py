@@ -6,7 +6,7 @@ and ImageMagick (/usr/bin/convert renders the SVG this writes).
       FILE.csv:XCOL:YCOL:LABEL [FILE.csv:XCOL:YCOL:LABEL ...]
 
 Each series is drawn as a line; a label ending in '*' is drawn as markers
-(reference data). Columns are named by their CSV header.
+(reference data), one ending in '+' as a line through markers (a sweep's points). Columns are named by their CSV header.
 """
 import argparse
 import csv
@@ -57,6 +57,9 @@ def main():
     xs = [p[0] for _, pts in series for p in pts]
     ys = [p[1] for _, pts in series for p in pts]
     x0, x1 = min(xs), max(xs)
+    if any(label.endswith(("*", "+")) for label, _ in series):  # room for the end markers
+        xpad = 0.04 * (x1 - x0 if x1 > x0 else 1.0)
+        x0, x1 = x0 - xpad, x1 + xpad
     y0, y1 = min(ys), max(ys)
     pad = 0.05 * (y1 - y0 if y1 > y0 else 1.0)
     y0, y1 = y0 - pad, y1 + pad
@@ -86,11 +89,13 @@ def main():
                f'transform="rotate(-90 22 {H / 2})">{a.ylabel}</text>')
     for k, (label, pts) in enumerate(series):
         c = COLOURS[k % len(COLOURS)]
-        if label.endswith("*"):
+        if label.endswith(("*", "+")):
             for x, y in pts:
                 svg.append(f'<circle cx="{px(x)}" cy="{py(y)}" r="4" fill="{c}"/>')
+        if label.endswith("*"):
             label = label[:-1]
         else:
+            label = label.rstrip("+")
             path = " ".join(f"{px(x):.1f},{py(y):.1f}" for x, y in pts)
             svg.append(f'<polyline points="{path}" fill="none" stroke="{c}" stroke-width="2"/>')
         ly = TOP + 20 + 22 * k

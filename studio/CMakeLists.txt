@@ -31,13 +31,19 @@ add_library(flotsam_cli STATIC
   cli/bench_command.cpp
   cli/bench_reference.cpp
   cli/bench_dualsphysics.cpp
-  cli/bench_reference_3d.cpp)
+  cli/bench_reference_3d.cpp
+  cli/sweep_plan.cpp
+  cli/sweep_command.cpp
+  cli/rao_command.cpp)
 target_include_directories(flotsam_cli PUBLIC
   ${PROJECT_SOURCE_DIR}/core ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_compile_definitions(flotsam_cli PUBLIC FLOTSAM_VERSION="${PROJECT_VERSION}")
 # flotsam bench reads the dam-break fronts from the source tree unless told (--refdata)
 set_source_files_properties(cli/bench_command.cpp PROPERTIES COMPILE_DEFINITIONS
   FLOTSAM_REFDATA_DIR="${PROJECT_SOURCE_DIR}/tests/validation/refdata")
+# flotsam rao draws its plots with scripts/plot_csv.py from the source tree
+set_source_files_properties(cli/rao_command.cpp PROPERTIES COMPILE_DEFINITIONS
+  FLOTSAM_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 target_link_libraries(flotsam_cli
   PUBLIC flotsam_cli_output flotsam_core CLI11::CLI11 OpenMP::OpenMP_CXX
   PRIVATE flotsam_warnings)

@@ -15,6 +15,7 @@ add_library(flotsam_measure STATIC
   wave_spectrum.cpp
   water_height.cpp
   signal_spread.cpp
+  response_amplitude.cpp
 )
 target_include_directories(flotsam_measure PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(flotsam_measure PUBLIC flotsam_sim PRIVATE flotsam_warnings)

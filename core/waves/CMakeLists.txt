@@ -6,6 +6,7 @@ add_library(flotsam_waves STATIC
   paddle_drive.cpp
   hasselmann_1973_spectrum.cpp
   wave_components.cpp
+  airy_energy_flux.cpp
 )
 target_include_directories(flotsam_waves PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(flotsam_waves PRIVATE flotsam_warnings)

@@ -14,6 +14,8 @@
 #include "bench_command.hpp"
 #include "exit_codes.hpp"
 #include "run_command.hpp"
+#include "rao_command.hpp"
+#include "sweep_command.hpp"
 #include "scene/nearest_key.hpp"
 #ifdef FLOTSAM_HAVE_RECORD
 #include "info_command.hpp"
@@ -63,6 +65,10 @@ int main(int argc, char** argv) {
   CLI::App* run = add_run_subcommand(app, run_options);
   BenchOptions bench_options;
   CLI::App* bench = add_bench_subcommand(app, bench_options);
+  SweepOptions sweep_options;
+  CLI::App* sweep = add_sweep_subcommand(app, sweep_options);
+  RaoOptions rao_options;
+  CLI::App* rao = add_rao_subcommand(app, rao_options);
 #ifdef FLOTSAM_HAVE_RECORD
   InfoOptions info_options;
   CLI::App* info = add_info_subcommand(app, info_options);
@@ -87,6 +93,11 @@ int main(int argc, char** argv) {
       return run_case(run_options, std::cerr, isatty(fileno(stderr)) != 0, interrupt.stop_check());
     }
     if (bench->parsed()) return bench_command(bench_options, std::cout, std::cerr);
+    if (sweep->parsed()) {
+      const InterruptGuard interrupt;  // SIGINT/SIGTERM: stop the runs, keep the table
+      return sweep_command(sweep_options, std::cerr, isatty(fileno(stderr)) != 0, interrupt.stop_check());
+    }
+    if (rao->parsed()) return rao_command(rao_options, std::cerr);
 #ifdef FLOTSAM_HAVE_RECORD
     if (info->parsed()) return info_command(info_options, std::cout, std::cerr);
 #endif

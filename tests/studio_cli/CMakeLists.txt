@@ -6,6 +6,11 @@ flotsam_add_test(test_studio_output
   SOURCES test_summary_json.cpp test_progress.cpp test_frame_writer_csv.cpp test_bodies_csv.cpp
   LIBS flotsam_cli_output)
 
+# The sweep's axes and runs (no processes)
+flotsam_add_test(test_studio_sweep_plan
+  SOURCES test_sweep_plan.cpp
+  LIBS flotsam_cli)
+
 # probes.csv and gauges.csv from a compiled scene (2D and 3D)
 flotsam_add_test(test_studio_probes
   SOURCES test_probes_csv.cpp test_gauges_probes_csv_3d.cpp
@@ -13,7 +18,7 @@ flotsam_add_test(test_studio_probes
 
 # The flotsam binary end to end (needs the sim and the case loader)
 flotsam_add_test(test_studio_cli
-  SOURCES test_cli.cpp test_cli_bench.cpp test_cli_bench_3d.cpp
+  SOURCES test_cli.cpp test_cli_bench.cpp test_cli_bench_3d.cpp test_cli_sweep.cpp test_cli_rao.cpp
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_studio_cli PRIVATE FLOTSAM_EXE="$<TARGET_FILE:flotsam>")
 add_dependencies(test_studio_cli flotsam)
