@@ -16,8 +16,11 @@ add_library(flotsam_render STATIC
   gl_program.cpp
   renderer.cpp
   scene_3d.cpp
-  offscreen_context.cpp)
+  offscreen_context.cpp
+  osmesa_library.cpp)
 target_include_directories(flotsam_render PUBLIC ${PROJECT_SOURCE_DIR}/render ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(flotsam_render
   PUBLIC flotsam_sim
-  PRIVATE glad PkgConfig::OSMESA PNG::PNG flotsam_warnings)
+  PRIVATE glad PNG::PNG ${CMAKE_DL_LIBS} flotsam_warnings)
+# OSMesa's header only: the library is opened at run time (osmesa_library.hpp)
+target_include_directories(flotsam_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})

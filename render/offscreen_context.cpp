@@ -1,9 +1,9 @@
 #include <glad/gl.h>  // before any other GL header
-#include <GL/osmesa.h>
 
 #include <vector>
 
 #include "offscreen_context.hpp"
+#include "osmesa_library.hpp"
 
 namespace flotsam::render {
 
@@ -27,23 +27,24 @@ OffscreenContext::OffscreenContext() : impl_(std::make_unique<Impl>()) {
                          OSMESA_CONTEXT_MAJOR_VERSION, 3,
                          OSMESA_CONTEXT_MINOR_VERSION, 3,
                          0};
-  impl_->context = OSMesaCreateContextAttribs(attribs, nullptr);
+  const OsmesaLibrary& osmesa = osmesa_library();
+  impl_->context = osmesa.create_context_attribs(attribs, nullptr);
   if (!impl_->context)
     throw ContextError("OSMesa cannot create an OpenGL 3.3 core context (is libosmesa6 with llvmpipe installed?)");
   make_current();
-  if (gladLoadGL(reinterpret_cast<GLADloadfunc>(OSMesaGetProcAddress)) == 0) {
-    OSMesaDestroyContext(impl_->context);
+  if (gladLoadGL(reinterpret_cast<GLADloadfunc>(osmesa.get_proc_address)) == 0) {
+    osmesa.destroy_context(impl_->context);
     impl_->context = nullptr;
     throw ContextError("cannot load the OpenGL functions through OSMesa");
   }
 }
 
 OffscreenContext::~OffscreenContext() {
-  if (impl_->context) OSMesaDestroyContext(impl_->context);
+  if (impl_->context) osmesa_library().destroy_context(impl_->context);
 }
 
 void OffscreenContext::make_current() {
-  if (!OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, kBufferSize, kBufferSize))
+  if (!osmesa_library().make_current(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, kBufferSize, kBufferSize))
     throw ContextError("OSMesa cannot make its context current");
 }
 

@@ -31,7 +31,8 @@ add_library(flotsam_cli STATIC
   cli/bench_command.cpp
   cli/bench_reference.cpp
   cli/bench_dualsphysics.cpp
-  cli/bench_reference_3d.cpp)
+  cli/bench_reference_3d.cpp
+  cli/bench_yardstick.cpp)
 target_include_directories(flotsam_cli PUBLIC
   ${PROJECT_SOURCE_DIR}/core ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_compile_definitions(flotsam_cli PUBLIC FLOTSAM_VERSION="${PROJECT_VERSION}")

@@ -37,15 +37,23 @@ std::array<std::vector<Real>*, 8> real_arrays(ParticleArrays& p) {
   return {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.density, &p.pressure};
 }
 
-// Stage neighbour_grid: sort every per-particle array by cell.
-void sort_particles(State& s) {
+// Stage neighbour_grid: sort the per-particle arrays by cell. Not those the
+// next stage overwrites before anything reads them (issue 21): the pressure
+// (fluid_forces, which always follows, starts with the equation of state
+// for every particle) and, when `memory_read` is false, the integrator's
+// memory (the symplectic predictor copies the whole state into it; at the
+// sort that starts a symplectic step it holds the last step's start, read
+// by nothing). Results are bit-identical to reordering them all.
+void sort_particles(State& s, bool memory_read) {
   ParticleArrays& p = s.particles;
   sort_by_cell(s.grid, p.x, p.y, p.z, s.order);
   for (std::vector<Real>* a : real_arrays(p)) {
+    if (a == &p.pressure) continue;
     if (a->size() == p.size()) apply_order(*a, s.order, s.scratch_real);  // z, vz: 3D only
   }
   apply_order(p.kind, s.order, s.scratch_kind);
   apply_order(p.id, s.order, s.scratch_id);
+  if (!memory_read) return;
   for (std::vector<Real>* a : s.memory.arrays()) {
     if (a->size() == p.size()) apply_order(*a, s.order, s.scratch_real);
   }
@@ -198,19 +206,20 @@ void remove_escaped(const Model& m, State& s) {
 StepResult FLOTSAM_STEP(const Model& m, State& s, double stop_time) {
   const Real rho0 = static_cast<Real>(m.rest_density);
   const bool bodies = kOptionalStages && !m.bodies.empty();
-  sort_particles(s);
+  const bool symplectic = m.integrator == IntegratorType::symplectic;
+  sort_particles(s, /*memory_read=*/!symplectic);  // Verlet reads the previous step's values
   fluid_forces(m, s, s.time);
   if (bodies) body_loads(m, s);
   const double dt = time_step(m, s, stop_time);
   const Real rdt = static_cast<Real>(dt);
 
-  if (m.integrator == IntegratorType::symplectic) {
+  if (symplectic) {
     symplectic_predictor(s.particles, s.memory, s.rates, rdt, rho0);
     if (bodies) {
       body_predictor(m.bodies, m.body_constants, s.time, dt, s.paddles, s.bodies);
       place_body_particles(m.bodies, s.bodies, s.particles);
     }
-    sort_particles(s);
+    sort_particles(s, /*memory_read=*/true);  // the corrector reads the step's start
     fluid_forces(m, s, s.time + 0.5 * dt);
     if (bodies) body_loads(m, s);
     symplectic_corrector(s.particles, s.memory, s.rates, rdt, rho0);

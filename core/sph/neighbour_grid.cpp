@@ -54,11 +54,15 @@ namespace {
 // cells - 1] before it becomes an int: a particle far outside the grid or a
 // NaN (a diverging run, stopped by check_state after the step) would not fit
 // an int, and converting it would be undefined behaviour. NaN goes to cell 0.
+// floor(u) < 0 exactly when u < 0 and floor(u) >= cells - 1 (an integer)
+// exactly when u >= cells - 1; in between u >= 0, where truncation is floor.
+// So no std::floor (without SSE4.1's roundsd, on the generic x86-64 target,
+// g++ inlines it as a long SSE2 sequence: cell_keys took 58 instructions a
+// particle, 26 now; callgrind, issue 21), and the same cells.
 inline int clamped_cell(Real cell_units, int cells) {
-  const Real c = std::floor(cell_units);
-  if (!(c >= 0)) return 0;
-  if (c >= static_cast<Real>(cells - 1)) return cells - 1;
-  return static_cast<int>(c);
+  if (!(cell_units >= 0)) return 0;
+  if (cell_units >= static_cast<Real>(cells - 1)) return cells - 1;
+  return static_cast<int>(cell_units);
 }
 
 // Cell of each particle, clamped to the grid: x fastest, then y, then z (3D).

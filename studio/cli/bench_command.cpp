@@ -24,6 +24,7 @@
 #include "bench_dualsphysics.hpp"
 #include "bench_reference.hpp"
 #include "bench_reference_3d.hpp"
+#include "bench_yardstick.hpp"
 #include "exit_codes.hpp"
 #include "scene/case_file.hpp"
 #include "sim/memory_use.hpp"
@@ -415,10 +416,30 @@ CLI::App* add_bench_subcommand(CLI::App& app, BenchOptions& o) {
   b->add_option("--threads", o.threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
   b->add_option("--out,-o", o.out_dir, "output folder (default out/bench)");
   b->add_option("--refdata", o.refdata_dir, "folder of the reference data (default: the source tree's)");
+  b->add_flag("--yardstick-table", o.yardstick_table,
+              "flotsam run of the case with each integrator on 1 and 2 threads, beside DualSPHysics's figures");
   return b;
 }
 
 int bench_command(const BenchOptions& o, std::ostream& out, std::ostream& log) {
+  const std::string refdata = o.refdata_dir.empty() ? std::string(FLOTSAM_REFDATA_DIR) : o.refdata_dir;
+  if (o.yardstick_table) {
+    // Its own integrators, threads and spacing: the ladder's options do not apply.
+    if (!o.spacings.empty() || !o.variants.empty() || o.threads > 0) {
+      log << "flotsam bench: --yardstick-table runs both integrators on 1 and 2 threads at the case's spacing: "
+             "not with --spacings, --variant or --threads (use --set)\n";
+      return kExitBadInput;
+    }
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (ec) {
+      log << "flotsam bench: cannot find this executable (/proc/self/exe): " << ec.message() << '\n';
+      return kExitBadInput;
+    }
+    return yardstick_table({exe.string(), o.case_path, o.overrides, o.out_dir,
+                            (fs::path(refdata) / "dualsphysics_dambreak_front.txt").string()},
+                           out, log);
+  }
   std::vector<Configuration> cfgs;
   std::string measure;  // the case's reference measure (bench_reference.hpp)
   try {
@@ -432,7 +453,6 @@ int bench_command(const BenchOptions& o, std::ostream& out, std::ostream& log) {
     log << "flotsam bench: " << e.what() << '\n';
     return kExitBadInput;
   }
-  const std::string refdata = o.refdata_dir.empty() ? std::string(FLOTSAM_REFDATA_DIR) : o.refdata_dir;
   std::vector<double> spacings = o.spacings.empty() ? std::vector<double>{0.0} : o.spacings;
   std::sort(spacings.rbegin(), spacings.rend());  // coarse (fast) first
   const fs::path dir(o.out_dir);

@@ -1,5 +1,6 @@
 // `flotsam bench CASE.toml [--spacings a,b,c] [--variant KEY=V1,V2]...
-//  [--set KEY=VALUE]... [--threads N] [--out DIR] [--refdata DIR]`:
+//  [--set KEY=VALUE]... [--threads N] [--out DIR] [--refdata DIR]`
+// (or `flotsam bench CASE.toml --yardstick-table [--set KEY=VALUE]...`: bench_yardstick.hpp):
 // run a case at a ladder of spacings (and the cross product of the variants),
 // each configuration in a child process of its own (so that its peak memory
 // is its own), and record wall time, steps, particle-steps/s, peak memory and
@@ -27,6 +28,7 @@ struct BenchOptions {
   int threads = 0;                     // 0 = the OpenMP default
   std::string out_dir = "out/bench";
   std::string refdata_dir;             // "" = the source tree's tests/validation/refdata
+  bool yardstick_table = false;        // --yardstick-table: bench_yardstick.hpp instead of the ladder
 };
 
 CLI::App* add_bench_subcommand(CLI::App& app, BenchOptions& options);

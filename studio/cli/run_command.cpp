@@ -233,18 +233,23 @@ class RunLoop {
     write_summary(summary_path_, summary_);
   }
 
+  // The frame's outputs, timed: their share of the wall time is summary.json's output_s / wall_s.
   void write_frame() {
+    const auto t0 = Clock::now();
     const Snapshot snap = make_snapshot(model_, state_);
     frames_.write(snap);
     frames_.checkpoint(state_, false);
     summary_.bodies = snap.bodies;
     last_frame_time_ = state_.time;
+    summary_.output_s += seconds_since(t0);
     update_summary(RunStatus::running);
   }
 
   void finish(RunStatus status) {
+    const auto t0 = Clock::now();
     if (status != RunStatus::diverged) frames_.checkpoint(state_, true);
     frames_.finish(status_name(status));
+    summary_.output_s += seconds_since(t0);
     update_summary(status);
     if (progress_) progress_->finish(sample());
   }

@@ -53,6 +53,7 @@ nlohmann::ordered_json summary_to_json(const RunSummary& s) {
   j["end_time"] = finite_or_zero(s.end_time);
   j["frames"] = s.frames;
   j["setup_s"] = finite_or_zero(s.setup_s);
+  j["output_s"] = finite_or_zero(s.output_s);
   j["stages"] = s.stages;
   j["flotsam_version"] = s.flotsam_version;
   return j;

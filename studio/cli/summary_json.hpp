@@ -39,6 +39,7 @@ struct RunSummary {
   double end_time = 0.0;             // s
   std::size_t frames = 0;            // output frames written
   double setup_s = 0.0;              // wall time of load + compile, s
+  double output_s = 0.0;             // wall time of the time loop spent writing frames (snapshot, writers, summary), s
   std::vector<std::string> stages;   // the step pipeline
   std::string flotsam_version;
 };

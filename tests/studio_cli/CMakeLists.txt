@@ -13,7 +13,7 @@ flotsam_add_test(test_studio_probes
 
 # The flotsam binary end to end (needs the sim and the case loader)
 flotsam_add_test(test_studio_cli
-  SOURCES test_cli.cpp test_cli_bench.cpp test_cli_bench_3d.cpp
+  SOURCES test_cli.cpp test_cli_bench.cpp test_cli_bench_3d.cpp test_cli_bench_yardstick.cpp
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_studio_cli PRIVATE FLOTSAM_EXE="$<TARGET_FILE:flotsam>")
 add_dependencies(test_studio_cli flotsam)

@@ -1,0 +1,252 @@
+// flotsam bench --yardstick-table: `flotsam run` of the yardstick for each
+// integrator and thread count, with DualSPHysics's figures beside it.
+#include "bench_yardstick.hpp"
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <numeric>
+#include <regex>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "exit_codes.hpp"
+#include "scene/case_file.hpp"
+
+namespace flotsam::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// "15,880" -> 15880
+double number(std::string text) {
+  std::erase(text, ',');
+  return std::stod(text);
+}
+
+std::smatch find(const std::string& header, const std::string& pattern, const std::string& what,
+                 const std::string& path) {
+  std::smatch m;
+  if (!std::regex_search(header, m, std::regex(pattern)))
+    throw std::runtime_error(path + ": the header does not state " + what);
+  return m;
+}
+
+// One configuration of the table and what its run gave.
+struct YardstickRun {
+  std::string integrator;
+  int threads = 1;
+  std::string status;  // summary.json's, or "failed" (exit code without a summary)
+  int exit_code = 0;
+  long long steps = 0;
+  double sim_time = 0, wall_s = 0, particle_steps_per_s = 0, output_s = 0, peak_rss_mb = 0;
+  double output_share() const { return wall_s > 0 ? output_s / wall_s : kNaN; }
+};
+
+// fork + exec `exe run ...` with its stdout and stderr in `log_path`; the
+// child's exit code and peak RSS (ru_maxrss of wait4: the exec'd process alone).
+YardstickRun run_child(const std::string& exe, const std::vector<std::string>& args, const fs::path& log_path) {
+  std::vector<char*> argv;
+  argv.push_back(const_cast<char*>(exe.c_str()));
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    const int fd = open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) { dup2(fd, 1); dup2(fd, 2); close(fd); }
+    execv(exe.c_str(), argv.data());
+    _exit(127);
+  }
+  int wstatus = 0;
+  rusage usage{};
+  if (wait4(pid, &wstatus, 0, &usage) != pid) throw std::runtime_error("wait4 failed");
+  YardstickRun r;
+  r.exit_code = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : 128 + WTERMSIG(wstatus);
+  r.peak_rss_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;  // KiB on Linux
+  return r;
+}
+
+std::string fmt(double v, const char* f) {
+  if (!std::isfinite(v)) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+}  // namespace
+
+double DualSphysicsThroughput::wall_s(int threads) const {
+  if (threads == 1) return wall_s_1;
+  if (threads == 2 && !wall_s_2.empty())
+    return std::accumulate(wall_s_2.begin(), wall_s_2.end(), 0.0) / static_cast<double>(wall_s_2.size());
+  return 0;
+}
+
+DualSphysicsThroughput read_dualsphysics_throughput(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open reference data " + path);
+  std::string header;  // the '#' lines joined, one space between words
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] == '#') header += line.substr(1) + ' ';
+  header = std::regex_replace(header, std::regex(R"(\s+)"), " ");
+  // The wording of dualsphysics_dambreak_front.txt's header.
+  DualSphysicsThroughput d;
+  d.date = find(header, R"(Measured on [^,]*, ([0-9]{4}-[0-9]{2}-[0-9]{2}))", "the date it was measured", path)[1];
+  const std::smatch two = find(header, R"(2 threads: ([0-9,]+) steps, ([0-9.]+) s and ([0-9.]+) s \(([0-9,]+) particles\))",
+                               "the 2-thread runs (N steps, A s and B s (P particles))", path);
+  d.steps = static_cast<long long>(number(two[1]));
+  d.wall_s_2 = {std::stod(two[2]), std::stod(two[3])};
+  d.particles = static_cast<long long>(number(two[4]));
+  d.wall_s_1 = std::stod(find(header, R"(1 thread: ([0-9.]+) s)", "the 1-thread run", path)[1]);
+  d.peak_rss_mb = std::stod(find(header, R"(peak RSS ([0-9.]+) MB)", "the peak RSS", path)[1]);
+  d.spacing = std::stod(find(header, R"(dp ([0-9.]+),)", "the spacing (dp)", path)[1]);
+  d.end_time = std::stod(find(header, R"(layer, ([0-9.]+) s\.)", "the simulated time", path)[1]);
+  return d;
+}
+
+int yardstick_table(const YardstickOptions& o, std::ostream& out, std::ostream& log) {
+  DualSphysicsThroughput ds;
+  double spacing = 0;
+  try {
+    ds = read_dualsphysics_throughput(o.reference_path);
+    spacing = load_case_file(o.case_path, o.overrides).fluid.spacing;
+  } catch (const std::exception& e) {
+    log << "flotsam bench: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  // Ratios to DualSPHysics only where the run is at its spacing (the same particles, near enough).
+  const bool same_spacing = std::abs(spacing - ds.spacing) <= 1e-9 * ds.spacing;
+  const fs::path dir = fs::path(o.out_dir) / "yardstick";
+  fs::create_directories(dir);
+
+  std::vector<YardstickRun> runs;
+  bool diverged = false;
+  for (const char* integrator : {"verlet", "symplectic"}) {
+    for (int threads : {1, 2}) {
+      const std::string name = std::string(integrator) + "-" + std::to_string(threads) + "t";
+      const fs::path run_dir = dir / name;
+      fs::remove_all(run_dir);
+      std::vector<std::string> args = {"run", o.case_path, "-o", run_dir.string(), "--threads",
+                                       std::to_string(threads), "--quiet", "--set",
+                                       std::string("fluid.integrator=") + integrator};
+      for (const std::string& s : o.overrides) { args.push_back("--set"); args.push_back(s); }
+      log << "flotsam bench: yardstick, " << integrator << ", " << threads << " thread" << (threads == 1 ? "" : "s")
+          << " (flotsam run, default outputs) ...\n";
+      fs::create_directories(dir);
+      YardstickRun r = run_child(o.exe, args, dir / (name + ".log"));
+      r.integrator = integrator;
+      r.threads = threads;
+      try {
+        const nlohmann::json j = nlohmann::json::parse(std::ifstream(run_dir / "summary.json"));
+        r.status = j.at("status");
+        r.steps = j.at("steps");
+        r.sim_time = j.at("sim_time");
+        r.wall_s = j.at("wall_s");
+        r.particle_steps_per_s = j.at("particle_steps_per_s");
+        r.output_s = j.at("output_s");
+      } catch (const std::exception&) {
+        log << "flotsam bench: the run failed (exit " << r.exit_code << "), see " << (dir / (name + ".log")).string()
+            << '\n';
+        return kExitBadInput;
+      }
+      diverged = diverged || r.status != "ok";
+      runs.push_back(r);
+    }
+  }
+
+  // The table: ours, DualSPHysics's (measured elsewhere), the ratios.
+  auto ours = [&](const std::string& integrator, int threads) -> const YardstickRun& {
+    for (const YardstickRun& r : runs)
+      if (r.integrator == integrator && r.threads == threads) return r;
+    throw std::logic_error("no such run");
+  };
+  nlohmann::json j;
+  j["case"] = o.case_path;
+  j["spacing"] = spacing;
+  j["overrides"] = o.overrides;
+  j["dualsphysics"] = {{"source", o.reference_path},
+                       {"measured", "elsewhere, " + ds.date + " (the reference file's header; not in this run)"},
+                       {"integrator", "verlet"},
+                       {"steps", ds.steps},
+                       {"particles", ds.particles},
+                       {"wall_s_2_threads", ds.wall_s_2},
+                       {"wall_s_1_thread", ds.wall_s_1},
+                       {"peak_rss_mb", ds.peak_rss_mb},
+                       {"spacing", ds.spacing},
+                       {"end_time", ds.end_time}};
+  j["runs"] = nlohmann::json::array();
+  std::ofstream csv(fs::path(o.out_dir) / "yardstick.csv");
+  csv << "run,integrator,threads,steps,sim_time,wall_s,particle_steps_per_s,peak_rss_mb,output_s,output_share,"
+         "speedup_1_to_2,x_dualsphysics\n";
+  char line[400];
+  std::snprintf(line, sizeof line, "%-44s %7s %7s %9s %10s %8s %7s %8s %9s\n", "run", "threads", "steps", "wall_s",
+                "Mpart-st/s", "peak_MB", "output", "1->2", "x DSPH");
+  out << line;
+  for (const YardstickRun& r : runs) {
+    const double one = ours(r.integrator, 1).wall_s;
+    const double speedup = r.threads == 2 && r.wall_s > 0 ? one / r.wall_s : kNaN;
+    // As fast as DualSPHysics's Verlet per simulated second, on as many threads
+    const double theirs = ds.wall_s(r.threads) / ds.end_time;
+    const double ratio = same_spacing && r.wall_s > 0 && r.sim_time > 0 ? theirs / (r.wall_s / r.sim_time) : kNaN;
+    std::snprintf(line, sizeof line, "%-44s %7d %7lld %9.2f %10.3f %8.1f %6.1f%% %8s %9s%s\n",
+                  ("flotsam " + r.integrator).c_str(), r.threads, r.steps, r.wall_s, r.particle_steps_per_s / 1e6,
+                  r.peak_rss_mb, 100 * r.output_share(), fmt(speedup, "%.2fx").c_str(), fmt(ratio, "%.2fx").c_str(),
+                  r.status == "ok" ? "" : ("  " + r.status).c_str());
+    out << line;
+    csv << "flotsam," << r.integrator << ',' << r.threads << ',' << r.steps << ',' << r.sim_time << ','
+        << fmt(r.wall_s, "%.4f") << ',' << fmt(r.particle_steps_per_s, "%.0f") << ',' << fmt(r.peak_rss_mb, "%.1f")
+        << ',' << fmt(r.output_s, "%.4f") << ',' << fmt(r.output_share(), "%.4f") << ','
+        << (std::isfinite(speedup) ? fmt(speedup, "%.3f") : "") << ','
+        << (std::isfinite(ratio) ? fmt(ratio, "%.3f") : "") << '\n';
+    j["runs"].push_back({{"integrator", r.integrator},
+                         {"threads", r.threads},
+                         {"status", r.status},
+                         {"steps", r.steps},
+                         {"sim_time", r.sim_time},
+                         {"wall_s", r.wall_s},
+                         {"particle_steps_per_s", r.particle_steps_per_s},
+                         {"peak_rss_mb", r.peak_rss_mb},
+                         {"output_s", r.output_s},
+                         {"output_share", r.output_share()},
+                         {"speedup_1_to_2", std::isfinite(speedup) ? nlohmann::json(speedup) : nlohmann::json(nullptr)},
+                         {"x_dualsphysics", std::isfinite(ratio) ? nlohmann::json(ratio) : nlohmann::json(nullptr)}});
+  }
+  // DualSPHysics's rows: its figures as the reference file states them.
+  const std::string label = "DualSPHysics verlet (elsewhere " + ds.date + ")";
+  for (int threads : {1, 2}) {
+    const double wall = ds.wall_s(threads);
+    const double rate = static_cast<double>(ds.particles) * static_cast<double>(ds.steps) / wall;
+    const double speedup = threads == 2 ? ds.wall_s(1) / wall : kNaN;
+    std::snprintf(line, sizeof line, "%-44s %7d %7lld %9.2f %10.3f %8s %7s %8s %9s\n", label.c_str(), threads,
+                  ds.steps, wall, rate / 1e6, threads == 2 ? fmt(ds.peak_rss_mb, "%.1f").c_str() : "-", "-",
+                  fmt(speedup, "%.2fx").c_str(), "1");
+    out << line;
+    csv << "dualsphysics_elsewhere_" << ds.date << ",verlet," << threads << ',' << ds.steps << ',' << ds.end_time
+        << ',' << fmt(wall, "%.4f") << ',' << fmt(rate, "%.0f") << ','
+        << (threads == 2 ? fmt(ds.peak_rss_mb, "%.1f") : "") << ",,," << (threads == 2 ? fmt(speedup, "%.3f") : "")
+        << ",1\n";
+  }
+  out << "DualSPHysics's rows: measured elsewhere on " << ds.date << " (" << o.reference_path
+      << "), not in this sitting; its 2-thread wall time is the mean of " << fmt(ds.wall_s_2[0], "%.1f") << " s and "
+      << fmt(ds.wall_s_2[1], "%.1f") << " s. x DSPH: its wall time per simulated second over ours, on as many threads"
+      << (same_spacing ? "" : " (not at its spacing dp " + fmt(ds.spacing, "%g") + ": no ratio)") << ".\n"
+      << "output: time in the writers (summary.json output_s) / wall_s; peak_MB: the whole `flotsam run` (wait4).\n";
+  std::ofstream(fs::path(o.out_dir) / "yardstick.json") << j.dump(2) << '\n';
+  out << "wrote " << (fs::path(o.out_dir) / "yardstick.csv").string() << ", yardstick.json\n";
+  return diverged ? kExitDiverged : kExitOk;
+}
+
+}  // namespace flotsam::cli
