@@ -175,6 +175,12 @@ void remove_escaped(const Model& m, State& s) {
     }
     return false;
   };
+  // Most steps lose no particle: find that out in parallel (a count, the
+  // same on any thread count) and leave the serial compaction to the rest.
+  std::size_t leaving = 0;
+#pragma omp parallel for schedule(static) reduction(+ : leaving)
+  for (std::size_t i = 0; i < n; ++i) leaving += outside(i) ? 1 : 0;
+  if (leaving == 0) return;
   // The arrays to compact: z and vz (and the memory's) only where in use.
   std::array<std::vector<Real>*, 15> in_use{};  // no allocation in a step
   std::size_t arrays = 0;
