@@ -6,18 +6,20 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 # Run outputs that need no simulation code: summary.json, progress lines,
-# CSV frames. Tested on their own.
+# CSV frames, the writer thread. Tested on their own.
 add_library(flotsam_cli_output STATIC
   cli/summary_json.cpp
   cli/progress.cpp
   cli/frame_writer_csv.cpp
   cli/frame_writer_resume.cpp
   cli/bodies_csv.cpp
-  cli/moorings_csv.cpp)
+  cli/moorings_csv.cpp
+  cli/frame_writer_async.cpp)
+find_package(Threads REQUIRED)
 target_include_directories(flotsam_cli_output PUBLIC
   ${PROJECT_SOURCE_DIR}/core ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(flotsam_cli_output
-  PUBLIC nlohmann_json::nlohmann_json
+  PUBLIC nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE flotsam_warnings)
 
 # The command implementations (testable without the executable).

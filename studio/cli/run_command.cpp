@@ -25,6 +25,7 @@
 #include "gauges_csv.hpp"
 #include "moorings_csv.hpp"
 #include "probes_csv.hpp"
+#include "frame_writer_async.hpp"
 #include "frame_writer_csv.hpp"
 #include "progress.hpp"
 #include "run_restart.hpp"
@@ -353,9 +354,10 @@ int run_case(const RunOptions& options, std::ostream& log, bool log_is_tty, cons
       }
       if (have_gl) {
         const fs::path dir = png_dir(options, out_dir);
-        frames->add(std::make_unique<PngFrameWriter>(
+        // On a thread of its own: the run steps on while a frame is drawn (issue 21)
+        frames->add(std::make_unique<AsyncFrameWriter>(std::make_unique<PngFrameWriter>(
             dir, *render::parse_field(options.field), *parse_frame_size(options.size),
-            [recorder]() -> const record::RunInfo& { return recorder->info(); }, resume, options.layers));
+            [recorder]() -> const record::RunInfo& { return recorder->info(); }, resume, options.layers)));
       }
     }
 #endif

@@ -6,9 +6,10 @@ flotsam_add_test(test_studio_output
   SOURCES test_summary_json.cpp test_progress.cpp test_frame_writer_csv.cpp test_bodies_csv.cpp
   LIBS flotsam_cli_output)
 
-# probes.csv and gauges.csv from a compiled scene (2D and 3D)
+# probes.csv and gauges.csv from a compiled scene (2D and 3D); the writer
+# thread (it is handed a State)
 flotsam_add_test(test_studio_probes
-  SOURCES test_probes_csv.cpp test_gauges_probes_csv_3d.cpp
+  SOURCES test_probes_csv.cpp test_gauges_probes_csv_3d.cpp test_frame_writer_async.cpp
   LIBS flotsam_cli)
 
 # The flotsam binary end to end (needs the sim and the case loader)
