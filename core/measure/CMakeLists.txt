@@ -2,6 +2,7 @@
 add_library(flotsam_measure STATIC
   energy.cpp
   dam_break_3d.cpp
+  reference_header.cpp
   energy_decay.cpp
   front_error.cpp
   floating_equilibrium.cpp

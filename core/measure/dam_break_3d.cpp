@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "measure/reference_header.hpp"
 #include "measure/surge_front.hpp"
 
 namespace flotsam {
@@ -15,22 +16,6 @@ namespace flotsam {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// "3,337" -> 3337
-double number(const std::string& text) {
-  std::string digits;
-  for (char c : text) if (c != ',') digits += c;
-  return std::stod(digits);
-}
-
-// The first match of `pattern` in the header, or an error naming what is missing.
-std::smatch find(const std::string& header, const std::string& pattern, const std::string& what,
-                 const std::string& path) {
-  std::smatch m;
-  if (!std::regex_search(header, m, std::regex(pattern)))
-    throw std::runtime_error(path + ": the header does not state " + what);
-  return m;
-}
 
 }  // namespace
 
@@ -62,9 +47,9 @@ DamBreak3dReference read_dam_break_3d_reference(const std::string& path) {
   header = std::regex_replace(header, std::regex(R"(\s+)"), " ");  // one space between words, across lines
 
   // What the header states (dualsphysics_dambreak3d.txt's wording).
-  r.spacing = std::stod(find(header, R"(dp [0-9.]+ -> ([0-9.]+))", "the spacing (dp A -> B)", path)[1]);
-  r.station_radius_dp = std::stod(find(header, R"(within ([0-9.]+) dp)", "the stations' radius", path)[1]);
-  const std::smatch st = find(header, R"(\(x, y\) = ([^;]*);)", "the stations (x, y) = (...)", path);
+  r.spacing = std::stod(header_match(header, R"(dp [0-9.]+ -> ([0-9.]+))", "the spacing (dp A -> B)", path)[1]);
+  r.station_radius_dp = std::stod(header_match(header, R"(within ([0-9.]+) dp)", "the stations' radius", path)[1]);
+  const std::smatch st = header_match(header, R"(\(x, y\) = ([^;]*);)", "the stations (x, y) = (...)", path);
   const std::string list = st[1];
   const std::regex pair(R"(\(([0-9.]+), ([0-9.]+)\))");
   int k = 0;
@@ -73,17 +58,18 @@ DamBreak3dReference read_dam_break_3d_reference(const std::string& path) {
     r.stations[static_cast<std::size_t>(k)] = {std::stod((*it)[1]), std::stod((*it)[2])};
   }
   if (k != kDamBreak3dStations) throw std::runtime_error(path + ": the header names " + std::to_string(k) + " stations, not 3");
-  r.particles = static_cast<long long>(number(find(header, R"(= ([0-9,]+)\.\s+Settings)", "the particle count", path)[1]));
-  const std::smatch two = find(header, R"(2 threads ([0-9,]+) steps in ([0-9.]+) s)", "the 2-thread run", path);
-  r.steps_2_threads = static_cast<long long>(number(two[1]));
+  r.particles = static_cast<long long>(
+      header_number(header_match(header, R"(= ([0-9,]+)\.\s+Settings)", "the particle count", path)[1]));
+  const std::smatch two = header_match(header, R"(2 threads ([0-9,]+) steps in ([0-9.]+) s)", "the 2-thread run", path);
+  r.steps_2_threads = static_cast<long long>(header_number(two[1]));
   r.wall_s_2_threads = std::stod(two[2]);
-  r.sim_time_2_threads = std::stod(find(header, R"(TimeMax [0-9.]+ -> ([0-9.]+))", "TimeMax", path)[1]);
+  r.sim_time_2_threads = std::stod(header_match(header, R"(TimeMax [0-9.]+ -> ([0-9.]+))", "TimeMax", path)[1]);
   const std::smatch one =
-      find(header, R"(1 thread, first ([0-9.]+) s: ([0-9,]+) steps in ([0-9.]+) s)", "the 1-thread run", path);
+      header_match(header, R"(1 thread, first ([0-9.]+) s: ([0-9,]+) steps in ([0-9.]+) s)", "the 1-thread run", path);
   r.sim_time_1_thread = std::stod(one[1]);
-  r.steps_1_thread = static_cast<long long>(number(one[2]));
+  r.steps_1_thread = static_cast<long long>(header_number(one[2]));
   r.wall_s_1_thread = std::stod(one[3]);
-  r.peak_rss_mb = std::stod(find(header, R"(peak RSS ([0-9.]+) MB)", "the peak RSS", path)[1]);
+  r.peak_rss_mb = std::stod(header_match(header, R"(peak RSS ([0-9.]+) MB)", "the peak RSS", path)[1]);
   return r;
 }
 

@@ -13,12 +13,12 @@
 #include <fstream>
 #include <limits>
 #include <numeric>
-#include <regex>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
 #include "exit_codes.hpp"
+#include "measure/reference_header.hpp"
 #include "scene/case_file.hpp"
 
 namespace flotsam::cli {
@@ -28,20 +28,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// "15,880" -> 15880
-double number(std::string text) {
-  std::erase(text, ',');
-  return std::stod(text);
-}
-
-std::smatch find(const std::string& header, const std::string& pattern, const std::string& what,
-                 const std::string& path) {
-  std::smatch m;
-  if (!std::regex_search(header, m, std::regex(pattern)))
-    throw std::runtime_error(path + ": the header does not state " + what);
-  return m;
-}
 
 // One configuration of the table and what its run gave.
 struct YardstickRun {
@@ -96,24 +82,22 @@ double DualSphysicsThroughput::wall_s(int threads) const {
 }
 
 DualSphysicsThroughput read_dualsphysics_throughput(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open reference data " + path);
-  std::string header;  // the '#' lines joined, one space between words
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty() && line[0] == '#') header += line.substr(1) + ' ';
-  header = std::regex_replace(header, std::regex(R"(\s+)"), " ");
+  const std::string header = reference_header(path);
+  const auto find = [&](const std::string& pattern, const std::string& what) {
+    return header_match(header, pattern, what, path);
+  };
   // The wording of dualsphysics_dambreak_front.txt's header.
   DualSphysicsThroughput d;
-  d.date = find(header, R"(Measured on [^,]*, ([0-9]{4}-[0-9]{2}-[0-9]{2}))", "the date it was measured", path)[1];
-  const std::smatch two = find(header, R"(2 threads: ([0-9,]+) steps, ([0-9.]+) s and ([0-9.]+) s \(([0-9,]+) particles\))",
-                               "the 2-thread runs (N steps, A s and B s (P particles))", path);
-  d.steps = static_cast<long long>(number(two[1]));
+  d.date = find(R"(Measured on [^,]*, ([0-9]{4}-[0-9]{2}-[0-9]{2}))", "the date it was measured")[1];
+  const std::smatch two = find(R"(2 threads: ([0-9,]+) steps, ([0-9.]+) s and ([0-9.]+) s \(([0-9,]+) particles\))",
+                               "the 2-thread runs (N steps, A s and B s (P particles))");
+  d.steps = static_cast<long long>(header_number(two[1]));
   d.wall_s_2 = {std::stod(two[2]), std::stod(two[3])};
-  d.particles = static_cast<long long>(number(two[4]));
-  d.wall_s_1 = std::stod(find(header, R"(1 thread: ([0-9.]+) s)", "the 1-thread run", path)[1]);
-  d.peak_rss_mb = std::stod(find(header, R"(peak RSS ([0-9.]+) MB)", "the peak RSS", path)[1]);
-  d.spacing = std::stod(find(header, R"(dp ([0-9.]+),)", "the spacing (dp)", path)[1]);
-  d.end_time = std::stod(find(header, R"(layer, ([0-9.]+) s\.)", "the simulated time", path)[1]);
+  d.particles = static_cast<long long>(header_number(two[4]));
+  d.wall_s_1 = std::stod(find(R"(1 thread: ([0-9.]+) s)", "the 1-thread run")[1]);
+  d.peak_rss_mb = std::stod(find(R"(peak RSS ([0-9.]+) MB)", "the peak RSS")[1]);
+  d.spacing = std::stod(find(R"(dp ([0-9.]+),)", "the spacing (dp)")[1]);
+  d.end_time = std::stod(find(R"(layer, ([0-9.]+) s\.)", "the simulated time")[1]);
   return d;
 }
 
@@ -145,7 +129,6 @@ int yardstick_table(const YardstickOptions& o, std::ostream& out, std::ostream& 
       for (const std::string& s : o.overrides) { args.push_back("--set"); args.push_back(s); }
       log << "flotsam bench: yardstick, " << integrator << ", " << threads << " thread" << (threads == 1 ? "" : "s")
           << " (flotsam run, default outputs) ...\n";
-      fs::create_directories(dir);
       YardstickRun r = run_child(o.exe, args, dir / (name + ".log"));
       r.integrator = integrator;
       r.threads = threads;
