@@ -25,6 +25,7 @@
 #include "gauges_csv.hpp"
 #include "moorings_csv.hpp"
 #include "probes_csv.hpp"
+#include "frame_writer_async.hpp"
 #include "frame_writer_csv.hpp"
 #include "progress.hpp"
 #include "run_restart.hpp"
@@ -233,18 +234,23 @@ class RunLoop {
     write_summary(summary_path_, summary_);
   }
 
+  // The frame's outputs, timed: their share of the wall time is summary.json's output_s / wall_s.
   void write_frame() {
+    const auto t0 = Clock::now();
     const Snapshot snap = make_snapshot(model_, state_);
     frames_.write(snap);
     frames_.checkpoint(state_, false);
     summary_.bodies = snap.bodies;
     last_frame_time_ = state_.time;
+    summary_.output_s += seconds_since(t0);
     update_summary(RunStatus::running);
   }
 
   void finish(RunStatus status) {
+    const auto t0 = Clock::now();
     if (status != RunStatus::diverged) frames_.checkpoint(state_, true);
     frames_.finish(status_name(status));
+    summary_.output_s += seconds_since(t0);
     update_summary(status);
     if (progress_) progress_->finish(sample());
   }
@@ -348,9 +354,10 @@ int run_case(const RunOptions& options, std::ostream& log, bool log_is_tty, cons
       }
       if (have_gl) {
         const fs::path dir = png_dir(options, out_dir);
-        frames->add(std::make_unique<PngFrameWriter>(
+        // On a thread of its own: the run steps on while a frame is drawn (issue 21)
+        frames->add(std::make_unique<AsyncFrameWriter>(std::make_unique<PngFrameWriter>(
             dir, *render::parse_field(options.field), *parse_frame_size(options.size),
-            [recorder]() -> const record::RunInfo& { return recorder->info(); }, resume, options.layers));
+            [recorder]() -> const record::RunInfo& { return recorder->info(); }, resume, options.layers)));
       }
     }
 #endif

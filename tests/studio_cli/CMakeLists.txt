@@ -11,14 +11,16 @@ flotsam_add_test(test_studio_sweep_plan
   SOURCES test_sweep_plan.cpp
   LIBS flotsam_cli)
 
-# probes.csv and gauges.csv from a compiled scene (2D and 3D)
+# probes.csv and gauges.csv from a compiled scene (2D and 3D); the writer
+# thread (it is handed a State)
 flotsam_add_test(test_studio_probes
-  SOURCES test_probes_csv.cpp test_gauges_probes_csv_3d.cpp
+  SOURCES test_probes_csv.cpp test_gauges_probes_csv_3d.cpp test_frame_writer_async.cpp
   LIBS flotsam_cli)
 
 # The flotsam binary end to end (needs the sim and the case loader)
 flotsam_add_test(test_studio_cli
-  SOURCES test_cli.cpp test_cli_bench.cpp test_cli_bench_3d.cpp test_cli_sweep.cpp test_cli_rao.cpp
+  SOURCES test_cli.cpp test_cli_bench.cpp test_cli_bench_3d.cpp test_cli_bench_yardstick.cpp test_cli_sweep.cpp
+    test_cli_rao.cpp
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_studio_cli PRIVATE FLOTSAM_EXE="$<TARGET_FILE:flotsam>")
 add_dependencies(test_studio_cli flotsam)
