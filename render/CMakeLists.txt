@@ -16,6 +16,10 @@ add_library(flotsam_render STATIC
   gl_program.cpp
   renderer.cpp
   scene_3d.cpp
+  volume_splat.cpp
+  marching_tetrahedra.cpp
+  water_3d.cpp
+  water_pass_3d.cpp
   offscreen_context.cpp)
 target_include_directories(flotsam_render PUBLIC ${PROJECT_SOURCE_DIR}/render ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(flotsam_render

@@ -14,6 +14,7 @@
 namespace flotsam::render {
 
 enum class Field { velocity, pressure, density };
+enum class WaterDraw { surface, particles, none };  // how a 3D frame draws the water
 
 // "velocity" | "pressure" | "density" -> Field; nullopt otherwise
 std::optional<Field> parse_field(std::string_view name);
@@ -95,6 +96,14 @@ struct FrameStyle {
   Camera camera;
   Vec3 tank_min{0.0, 0.0, 0.0};  // m: the tank's inside, walls at its faces (open top)
   Vec3 tank_max{1.0, 1.0, 1.0};
+  // The water (render/water_3d.hpp): its free surface, reconstructed from
+  // the fluid particles and coloured by the field (or plain water blue),
+  // the particles as spheres, or neither; and a slice: the field on the
+  // plane x[slice_axis] = slice_at, the water on the eye's side cut away
+  WaterDraw water = WaterDraw::surface;
+  bool surface_plain = false;
+  int slice_axis = -1;   // 0 x, 1 y, 2 z; -1 no slice
+  double slice_at = 0.0;  // m
 };
 
 }  // namespace flotsam::render

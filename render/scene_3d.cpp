@@ -8,6 +8,7 @@
 
 #include "gl_program.hpp"
 #include "renderer.hpp"
+#include "water_3d.hpp"
 
 namespace flotsam::render {
 
@@ -155,6 +156,12 @@ std::vector<float> mooring_lines(const Snapshot& frame, const FrameStyle& st) {
 
 }  // namespace
 
+std::array<float, 3> light_direction() {
+  // From the upper left, in front
+  const float ln = std::sqrt(0.4f * 0.4f + 0.6f * 0.6f + 0.7f * 0.7f);
+  return {-0.4f / ln, 0.6f / ln, 0.7f / ln};
+}
+
 CameraPose frame_pose(const FrameStyle& style, const FrameLayout& layout) {
   const double pw = layout.plot[2] - layout.plot[0], ph = layout.plot[3] - layout.plot[1];
   return frame_camera(style.camera, style.tank_min, style.tank_max, pw / std::max(1.0, ph));
@@ -239,21 +246,20 @@ void Scene3dPass::draw(const Snapshot& frame, const FrameStyle& st, const FrameL
   }
   glDisable(GL_POLYGON_OFFSET_FILL);
 
-  // Particles: fluid and bodies as spheres, in particle order (walls left out)
+  // The water's surface and the slice
+  const bool has_z = frame.z.size() == frame.size() && frame.vz.size() == frame.size();
+  if (has_z) water_.draw(water_picture_3d(frame, st, pose.eye), st, pose, view, proj, lut);
+
+  // Particles: bodies (and fluid, when the water is drawn as particles) as
+  // spheres, in particle order (walls left out; fluid cut away by the slice)
   particles_.clear();
   particles_.reserve(frame.size() * 5);
-  const bool has_z = frame.z.size() == frame.size() && frame.vz.size() == frame.size();
   for (std::size_t i = 0; i < frame.size() && has_z; ++i) {
     if (frame.kind[i] == 1) continue;
     if (!std::isfinite(frame.x[i]) || !std::isfinite(frame.y[i]) || !std::isfinite(frame.z[i])) continue;
-    float value = 0.0f;
-    switch (st.field) {
-      case Field::velocity:
-        value = std::sqrt(frame.vx[i] * frame.vx[i] + frame.vy[i] * frame.vy[i] + frame.vz[i] * frame.vz[i]);
-        break;
-      case Field::pressure: value = frame.pressure[i]; break;
-      case Field::density: value = frame.density[i]; break;
-    }
+    if (frame.kind[i] == 0 && (st.water != WaterDraw::particles || cut_by_slice(st, pose.eye, {frame.x[i], frame.y[i], frame.z[i]})))
+      continue;
+    const auto value = static_cast<float>(field_value_3d(frame, st.field, i));
     float kind = frame.kind[i] == 0 ? 0.0f : 2.0f;
     if (frame.kind[i] == 0 && !std::isfinite(value)) kind = 3.0f;
     particles_.insert(particles_.end(), {frame.x[i], frame.y[i], frame.z[i], std::isfinite(value) ? value : 0.0f, kind});
@@ -269,9 +275,8 @@ void Scene3dPass::draw(const Snapshot& frame, const FrameStyle& st, const FrameL
   const auto body = unit(kBodyColor), bad = unit(kInvalidColor);
   glUniform3f(uloc("u_body"), body[0], body[1], body[2]);
   glUniform3f(uloc("u_invalid"), bad[0], bad[1], bad[2]);
-  // The light: from the upper left, in front (eye space)
-  const float ln = std::sqrt(0.4f * 0.4f + 0.6f * 0.6f + 0.7f * 0.7f);
-  glUniform3f(uloc("u_light"), -0.4f / ln, 0.6f / ln, 0.7f / ln);
+  const std::array<float, 3> light = light_direction();
+  glUniform3f(uloc("u_light"), light[0], light[1], light[2]);
   glUniform2f(uloc("u_shade"), kAmbient, kDiffuse);
   glUniform1i(uloc("u_lut"), 0);
   glActiveTexture(GL_TEXTURE0);

@@ -1,7 +1,9 @@
 // The picture of a 3D frame inside the plot area: the tank's faces behind the
-// water (floor and far walls, filled, flat), the fluid and body particles as
-// lit sphere impostors (a point sprite per particle whose fragments take the
-// normal and depth of a sphere 1.2 spacings across), then the tank's twelve
+// water (floor and far walls, filled, flat), the water's free surface and the
+// slice (water_pass_3d.hpp; FrameStyle::water, slice_axis), the body particles
+// (and the fluid ones, FrameStyle::water particles) as lit sphere impostors
+// (a point sprite per particle whose fragments take the normal and depth of
+// a sphere 1.2 spacings across), then the tank's twelve
 // edges over everything they are in front of, and the mooring lines
 // (FrameStyle::overlay, with outlines on) over everything. Wall particles are
 // not drawn.
@@ -10,11 +12,14 @@
 // framebuffer, adding a depth buffer to it); needs a current GL 3.3 context.
 #pragma once
 
+#include <array>
+#include <memory>
 #include <vector>
 
 #include "camera.hpp"
 #include "frame_style.hpp"
 #include "sim/snapshot.hpp"
+#include "water_pass_3d.hpp"
 
 namespace flotsam::render {
 
@@ -29,6 +34,8 @@ inline constexpr Rgb kTankEdgeColor{150, 150, 160};
 // left in front, in eye space
 inline constexpr float kAmbient = 0.35f;
 inline constexpr float kDiffuse = 0.65f;
+// That light's direction (unit, eye space, towards the light)
+std::array<float, 3> light_direction();
 
 // The camera of a style for its plot area (the aspect of layout.plot)
 CameraPose frame_pose(const FrameStyle& style, const FrameLayout& layout);
@@ -52,6 +59,7 @@ class Scene3dPass {
   unsigned depth_rb_ = 0;
   int depth_w_ = 0, depth_h_ = 0;
   std::vector<float> particles_;  // scratch: x, y, z, value, kind per drawn particle
+  WaterPass3d water_;              // the free surface and the slice
 };
 
 }  // namespace flotsam::render

@@ -31,6 +31,9 @@ constexpr std::string_view probe_mount_names[] = {"water", "wall"};
 constexpr std::string_view reference_names[] = {"dam_break_front", "hydrostatic_pressure", "floating_equilibrium",
                                                 "taylor_green_decay", "dam_break_3d"};
 constexpr std::string_view projection_names[] = {"perspective", "orthographic"};
+constexpr std::string_view water_look_names[] = {"surface", "particles", "none"};
+constexpr std::string_view surface_color_names[] = {"field", "plain"};
+constexpr std::string_view slice_normal_names[] = {"none", "x", "y", "z"};
 
 }  // namespace
 
@@ -426,6 +429,20 @@ std::span<const Param<ViewSpec>> view_parameters() {
       param<&V::height>({.key = "height", .unit = "m",
                          .description = "orthographic: the height the picture shows (default: the tank framed)",
                          .range = positive(), .dimensions = in_3d, .dimension_hint = hint}),
+      param<&V::water>({.key = "water",
+                        .description = "the water as its free surface (reconstructed from the particles), as particles, or none",
+                        .choices = water_look_names, .dimensions = in_3d, .dimension_hint = hint}),
+      param<&V::surface_color>({.key = "surface_color",
+                                .description = "the free surface coloured by the frame's field, or plain water blue",
+                                .choices = surface_color_names, .dimensions = in_3d, .dimension_hint = hint}),
+      param<&V::slice, &V::Slice::normal>({.key = "slice.normal",
+                                           .description = "the axis across the plane that shows the field (none: no slice)",
+                                           .choices = slice_normal_names, .selector = true, .dimensions = in_3d,
+                                           .dimension_hint = hint}),
+      param<&V::slice, &V::Slice::at>({.key = "slice.at", .unit = "m",
+                                       .description = "where the slice crosses its axis (default: the tank's middle)",
+                                       .applies_to = only(SliceNormal::x, SliceNormal::y, SliceNormal::z),
+                                       .dimensions = in_3d, .dimension_hint = hint}),
   };
   return params;
 }

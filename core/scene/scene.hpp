@@ -40,6 +40,9 @@ enum class SeaSpectrum { regular, jonswap, pierson_moskowitz };
 enum class PrescribedType { constant, sinusoid, table };
 enum class TableQuantity { position, velocity };
 enum class ProjectionType { perspective, orthographic };
+enum class WaterLook { surface, particles, none };
+enum class SurfaceColor { field, plain };
+enum class SliceNormal { none, x, y, z };
 enum class ReferenceKind { dam_break_front, hydrostatic_pressure, floating_equilibrium, taylor_green_decay,
                            dam_break_3d };
 
@@ -270,6 +273,14 @@ struct ViewSpec {
   std::optional<Vec3d> up;        // what is up in the picture (unset: z)
   double fov_deg = 30.0;          // perspective: vertical field of view, deg
   std::optional<double> height;   // orthographic: the height the picture shows, m (unset: the tank framed)
+  WaterLook water = WaterLook::surface;          // the water as its free surface, as particles, or not at all
+  SurfaceColor surface_color = SurfaceColor::field;  // the surface coloured by the frame's field or plain water blue
+  // slice = { normal = "y", at = 0.15 }: the field on a plane across the
+  // basin, the water on the eye's side of it cut away
+  struct Slice {
+    SliceNormal normal = SliceNormal::none;
+    std::optional<double> at;  // m along the normal (unset: the tank's middle)
+  } slice;
 };
 
 // The whole case.

@@ -492,6 +492,13 @@ struct Checker {
                             fmt(target) + "; give an up across it");
       }
     }
+    if (v.slice.normal != SliceNormal::none && v.slice.at) {
+      const int axis = static_cast<int>(v.slice.normal) - 1;
+      const double at = *v.slice.at;
+      if (!(at > 0.0 && at < s.tank.size[axis]))
+        fail("view.slice.at", "the slice at " + fmt(at) + " m is not inside the tank: 0 < at < " +
+                                  fmt(s.tank.size[axis]) + " m along " + std::string("xyz").substr(axis, 1));
+    }
     if (v.height && v.projection != ProjectionType::orthographic) {
       fail("view.height", "height is the orthographic view's; a perspective view takes fov_deg "
                           "(or set projection = \"orthographic\")");

@@ -14,6 +14,7 @@
 #include "render_setup.hpp"
 #include "renderer.hpp"
 #include "video.hpp"
+#include "view_option.hpp"
 
 namespace flotsam::cli {
 
@@ -36,6 +37,7 @@ CLI::App* add_render_subcommand(CLI::App& app, RenderOptions& options) {
           "WxH"));
   r->add_flag("-q,--quiet", options.quiet, "No progress line");
   add_frame_layer_options(*r, options.layers);
+  add_view_option(*r, options.view);
   r->add_option("--video", options.video, "Join the frames into a video with ffmpeg, if it is on PATH")
       ->type_name("OUT.mp4");
   return r;
@@ -60,7 +62,7 @@ int render_command(const RenderOptions& options, std::ostream& log) {
     }
     prepare_png_dir(dir);
     render::OffscreenContext context;
-    render::Renderer renderer(frame_style_for(run.info(), field, *size, options.layers));
+    render::Renderer renderer(frame_style_for(run.info(), field, *size, options.layers, options.view));
     for (std::size_t k = 0; k < run.frames(); ++k) {
       render::write_png(dir / PngFrameWriter::frame_file_name(k), renderer.render(run.frame(k)));
       ++written;

@@ -1,4 +1,4 @@
-// `flotsam render RUN.h5 [-o DIR] [--field velocity|pressure|density] [--size WxH]`:
+// `flotsam render RUN.h5 [-o DIR] [--field velocity|pressure|density] [--size WxH] [--view KEY=VALUE]...`:
 // replay a recorded run into DIR/frame_00000.png, ... (default DIR:
 // <folder of RUN.h5>/frames-<field>), headless through OSMesa. A frame
 // rendered here is byte for byte the one `flotsam run` rendered live with the
@@ -8,6 +8,7 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "frame_layers.hpp"
 
@@ -25,6 +26,7 @@ struct RenderOptions {
   bool quiet = false;
   FrameLayers layers;   // --smooth, --vectors, --vector-speed, --no-outlines
   std::string video;    // --video OUT.mp4: join the frames with ffmpeg ("" = none)
+  std::vector<std::string> view;  // --view KEY=VALUE as "view.KEY=VALUE", on the case run.h5 records
 };
 
 CLI::App* add_render_subcommand(CLI::App& app, RenderOptions& options);

@@ -13,22 +13,45 @@ namespace {
 // --set, else the case as given): the tank's inside [0, tank.size] and its
 // [view] table. A recording whose case cannot be read back gets the default
 // camera on the box of its particles at t = 0 (RunInfo::view_min, view_max).
-void tank_and_camera(const record::RunInfo& info, render::FrameStyle& s) {
+void tank_and_camera(const record::RunInfo& info, const std::vector<std::string>& view_overrides,
+                     render::FrameStyle& s) {
   s.tank_min = info.view_min;
   s.tank_max = info.view_max;
+  s.slice_axis = -1;
   const std::string& text = info.resolved_case_text.empty() ? info.case_text : info.resolved_case_text;
-  if (text.empty()) return;
   Scene scene;
   try {
     scene = load_case_string(text, "the case recorded in run.h5");
   } catch (const CaseError&) {
+    if (!view_overrides.empty())
+      throw std::invalid_argument("--view: run.h5 records no case that loads, so there is no [view] to change");
     return;
+  }
+  // --view KEY=VALUE: as --set view.KEY=VALUE on the recorded case (a bad
+  // key or value is a CaseError naming it)
+  if (!view_overrides.empty()) {
+    try {
+      scene = load_case_string(text, "the case recorded in run.h5", view_overrides);
+    } catch (const CaseError& e) {
+      // Named as the user gave it: "--view KEY=VALUE", not "--set view.KEY=VALUE"
+      const std::string set_view = "--set view.";
+      if (e.file.rfind(set_view, 0) != 0) throw;
+      throw CaseError("--view " + e.file.substr(set_view.size()), e.line, e.column, e.key, e.message);
+    }
   }
   if (scene.dimension() != 3) return;
   s.tank_min = {0.0, 0.0, 0.0};
   s.tank_max = scene.tank.size;
   if (!scene.view) return;
   const ViewSpec& v = *scene.view;
+  s.water = v.water == WaterLook::particles ? render::WaterDraw::particles
+            : v.water == WaterLook::none    ? render::WaterDraw::none
+                                            : render::WaterDraw::surface;
+  s.surface_plain = v.surface_color == SurfaceColor::plain;
+  if (v.slice.normal != SliceNormal::none) {
+    s.slice_axis = static_cast<int>(v.slice.normal) - 1;
+    s.slice_at = v.slice.at.value_or(0.5 * scene.tank.size[static_cast<std::size_t>(s.slice_axis)]);
+  }
   s.camera.projection = v.projection == ProjectionType::orthographic ? render::Projection::orthographic
                                                                       : render::Projection::perspective;
   s.camera.position = v.position;
@@ -40,9 +63,11 @@ void tank_and_camera(const record::RunInfo& info, render::FrameStyle& s) {
 
 }  // namespace
 
-render::FrameStyle frame_style_for(const record::RunInfo& info, render::Field field,
-                                   std::array<int, 2> size, const FrameLayers& layers) {
+render::FrameStyle frame_style_for(const record::RunInfo& info, render::Field field, std::array<int, 2> size,
+                                   const FrameLayers& layers, const std::vector<std::string>& view_overrides) {
   const bool three_d = info.dimension == 3;
+  if (!three_d && !view_overrides.empty())
+    throw std::invalid_argument("--view sets the camera of 3D runs; a 2D run's frames show the whole tank");
   if (three_d && (layers.smooth || layers.vectors))
     throw std::invalid_argument("--smooth and --vectors draw 2D runs only; a 3D run's frames have neither yet");
   render::FrameStyle s;
@@ -66,7 +91,7 @@ render::FrameStyle frame_style_for(const record::RunInfo& info, render::Field fi
   for (const record::MooringGeometry& m : info.moorings) s.overlay.moorings.push_back({m.body, m.anchor, m.attachment});
   if (three_d) {
     s.dimension = 3;
-    tank_and_camera(info, s);
+    tank_and_camera(info, view_overrides, s);
     return s;  // 3D bodies have no outline yet; gauges are not drawn in 3D yet
   }
   for (const record::BodyGeometry& b : info.body_geometry) s.overlay.bodies.push_back({b.name, b.outline, b.paddle});

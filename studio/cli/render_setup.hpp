@@ -4,6 +4,8 @@
 #pragma once
 
 #include <array>
+#include <string>
+#include <vector>
 
 #include "frame_layers.hpp"
 #include "frame_style.hpp"
@@ -15,7 +17,11 @@ inline constexpr std::array<int, 2> kDefaultFrameSize{1280, 720};
 
 // `layers`: the optional ones (smooth field, arrows, outlines); the outlines,
 // moorings and gauges come from the run information.
+// `view_overrides`: "view.KEY=VALUE" from --view, applied to the recorded case
+// (throws CaseError for a bad one, std::invalid_argument when run.h5 has no
+// case to apply them to).
 render::FrameStyle frame_style_for(const record::RunInfo& info, render::Field field,
-                                   std::array<int, 2> size = kDefaultFrameSize, const FrameLayers& layers = {});
+                                   std::array<int, 2> size = kDefaultFrameSize, const FrameLayers& layers = {},
+                                   const std::vector<std::string>& view_overrides = {});
 
 }  // namespace flotsam::cli

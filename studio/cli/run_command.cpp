@@ -29,6 +29,7 @@
 #include "progress.hpp"
 #include "run_restart.hpp"
 #include "video.hpp"
+#include "view_option.hpp"
 #include "scene/case_file.hpp"
 #include "sim/simulation.hpp"
 #include "summary_json.hpp"
@@ -93,6 +94,7 @@ CLI::App* add_run_subcommand(CLI::App& app, RunOptions& options) {
           "WxH"));
   run->add_flag("--no-png", options.no_png, "Do not render PNG frames");
   add_frame_layer_options(*run, options.layers);
+  add_view_option(*run, options.view);
   add_restart_options(*run, options);
   return run;
 }
@@ -285,8 +287,11 @@ std::optional<Compiled> load_and_compile(const RunOptions& options, Scene& scene
 
 // ---- The command ---------------------------------------------------------
 
-int run_case(const RunOptions& options, std::ostream& log, bool log_is_tty, const StopCheck& stop) {
+int run_case(const RunOptions& given, std::ostream& log, bool log_is_tty, const StopCheck& stop) {
   const auto setup_start = Clock::now();
+  // --view KEY=VALUE is --set view.KEY=VALUE (recorded with the case, so replays use it too)
+  RunOptions options = given;
+  options.overrides.insert(options.overrides.end(), given.view.begin(), given.view.end());
   if (options.threads < 0) {
     log << "flotsam run: --threads must be at least 1\n";
     return kExitBadInput;

@@ -33,6 +33,7 @@ struct RunOptions {
   int checkpoint_every = 1;            // checkpoint at every N-th output frame (and at the end); 0 = none
   std::string video;                   // --video OUT.mp4: join the PNG frames with ffmpeg ("" = no video)
   FrameLayers layers;                  // --smooth, --vectors, --vector-speed, --no-outlines (PNG frames)
+  std::vector<std::string> view;       // --view KEY=VALUE as "view.KEY=VALUE", applied after the --set ones
 };
 
 // Register the `run` subcommand on `app`, parsing into `options`.

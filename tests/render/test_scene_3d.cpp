@@ -72,6 +72,7 @@ FrameStyle style_3d(Field field = Field::pressure) {
   st.dimension = 3;
   st.tank_min = {0.0, 0.0, 0.0};
   st.tank_max = {kLx, kLy, kLz};
+  st.water = WaterDraw::particles;  // these tests are of the spheres (test_water_pass_3d.cpp: the surface)
   return st;
 }
 
