@@ -44,7 +44,9 @@ TEST(MarchingTetrahedra, PlaneFieldGivesThePlaneWithTheOutwardNormal) {
     for (int c = 0; c < 3; ++c) {
       const float* p = &tri[t + static_cast<std::size_t>(c) * kSurfaceVertexFloats];
       EXPECT_NEAR(p[2], 0.47, 1e-6);                                    // on the plane
-      EXPECT_NEAR(p[3], 0.0, 1e-6), EXPECT_NEAR(p[4], 0.0, 1e-6), EXPECT_NEAR(p[5], 1.0, 1e-6);  // up: out of the water
+      EXPECT_NEAR(p[3], 0.0, 1e-6);  // up: out of the water
+      EXPECT_NEAR(p[4], 0.0, 1e-6);
+      EXPECT_NEAR(p[5], 1.0, 1e-6);
       EXPECT_NEAR(p[6], 2.0, 1e-5);                                     // F / S
     }
     const float* a = &tri[t];

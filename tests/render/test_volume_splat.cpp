@@ -60,8 +60,11 @@ TEST(VolumeSplat, KernelSumAndShepardValueInAndAroundABlock) {
       if (v.kernel_sum[static_cast<std::size_t>(i)] < 0.5 && v.kernel_sum[static_cast<std::size_t>(i + 1)] >= 0.5)
         edge = g.point(i, 0, 0)[0];
     EXPECT_NEAR(edge, 0.0, 0.5 * kDx);
-    for (int i = 0; i < g.n[0]; ++i)
-      if (g.point(i, 0, 0)[0] < 0.5 * kDx - 2.0 * h - 1e-9) EXPECT_EQ(v.kernel_sum[static_cast<std::size_t>(i)], 0.0);
+    for (int i = 0; i < g.n[0]; ++i) {
+      if (g.point(i, 0, 0)[0] < 0.5 * kDx - 2.0 * h - 1e-9) {
+        EXPECT_EQ(v.kernel_sum[static_cast<std::size_t>(i)], 0.0);
+      }
+    }
   }
   // The extras change nothing
   const VolumeSplat a = splat_volume(block(false), kDx, h, g, [](std::size_t) { return 1.0; });

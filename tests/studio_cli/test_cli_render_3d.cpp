@@ -1,9 +1,11 @@
 // PNG frames of a 3D run (cases/hydrostatic-3d.toml, coarse and short):
 // `flotsam run` writes them, `flotsam render RUN.h5` writes the same bytes;
 // a frame shows the water where the tank is (shaded colour-map entries, warm
-// below the surface) and background outside the tank's picture; a [view]
-// given with --set changes the picture and replays the same; a bad [view] is
-// exit 1 naming the key.
+// below the surface) and background outside the tank's picture, as particles
+// (--view water=particles) or as its free surface (the default); a [view]
+// given with --set or --view changes the picture and replays the same; the
+// slice shows exact colour-table entries on its plane; a bad [view] or
+// --view is exit 1 naming the key.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -73,7 +75,7 @@ bool shaded_entry(const render::ColorTable& table, render::Rgb px) {
 
 TEST(CliRender3d, LiveFramesShowTheWaterAndReplayByteForByte) {
   const fs::path dir = cli_test::fresh_test_dir("flotsam_cli_render_3d");
-  const cli_test::CliResult r = run_flotsam(kRun, dir);
+  const cli_test::CliResult r = run_flotsam(kRun + " --view water=particles", dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const cli_test::CliResult p = run_flotsam("render out/run.h5 --field pressure --size 480x300 -o replay", dir);
   ASSERT_EQ(p.code, 0) << p.err;
@@ -127,7 +129,8 @@ TEST(CliRender3d, LiveFramesShowTheWaterAndReplayByteForByte) {
 TEST(CliRender3d, ViewFromTheCaseAndItsErrors) {
   const fs::path dir = cli_test::fresh_test_dir("flotsam_cli_render_3d");
   const cli_test::CliResult r =
-      run_flotsam(kRun + " --set view.projection=orthographic --set \"view.position=[0.15, -1.0, 0.2]\"", dir);
+      run_flotsam(kRun + " --set view.projection=orthographic --set \"view.position=[0.15, -1.0, 0.2]\""
+                         " --view water=particles", dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const cli_test::CliResult p = run_flotsam("render out/run.h5 --field pressure --size 480x300 -o replay", dir);
   ASSERT_EQ(p.code, 0) << p.err;
