@@ -7,21 +7,16 @@
 
 namespace flotsam::render {
 
-VolumeSplat splat_volume(const Snapshot& frame, double spacing, double h, const VolumeGrid& grid,
-                         const std::function<double(std::size_t)>& field) {
+VolumeSplat splat_volume(const VolumeSources& sources, double spacing, double h, const VolumeGrid& grid) {
   VolumeSplat out;
   out.kernel_sum.assign(grid.size(), 0.0);
   out.weighted.assign(grid.size(), 0.0);
-  if (frame.z.size() != frame.size()) return out;
   const WendlandC2Kernel kernel(h, 3);
   const double volume = spacing * spacing * spacing;  // V_j = dx^3 (rho0 / rho_j to within a percent)
   const double reach = WendlandC2Kernel::support_factor * h / grid.step;  // support, in grid steps
-  for (std::size_t p = 0; p < frame.size(); ++p) {
-    if (frame.kind[p] != 0) continue;
-    const std::array<double, 3> x{frame.x[p], frame.y[p], frame.z[p]};
-    if (!std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); })) continue;
-    const double f = field(p);
-    if (!std::isfinite(f)) continue;
+  for (std::size_t p = 0; p < sources.position.size(); ++p) {
+    const std::array<double, 3>& x = sources.position[p];
+    const double f = sources.value[p];
     // The particle in grid units and the box of points within its support
     std::array<double, 3> g{};
     std::array<int, 3> lo{}, hi{};

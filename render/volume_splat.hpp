@@ -2,7 +2,8 @@
 // (the free surface and the slice of a 3D frame), as the 2D smooth field
 // (field_splat.hpp) one dimension up, Shepard-normalised (Shepard 1968):
 //   S(x) = sum_j W(|x - x_j|, h) V_j,   f(x) = sum_j f_j W(|x - x_j|, h) V_j / S(x),
-// V_j = dx^3, over fluid particles, W the Wendland C2 kernel in 3D (Wendland
+// V_j = dx^3, over the fluid particles (and their mirror images in the
+// tank's walls, water_3d.hpp), W the Wendland C2 kernel in 3D (Wendland
 // 1995). S is about 1 inside the water and falls to 0 across the free
 // surface: S = 1/2 is the surface, as in 2D. Serial, in particle order: the
 // same frame gives the same numbers. No GL.
@@ -10,10 +11,7 @@
 
 #include <array>
 #include <cstddef>
-#include <functional>
 #include <vector>
-
-#include "sim/snapshot.hpp"
 
 namespace flotsam::render {
 
@@ -41,9 +39,12 @@ struct VolumeSplat {
   std::vector<double> weighted;
 };
 
-// `field(p)`: particle p's value; particles that are not fluid, or whose
-// position or value is not finite, are left out. h: smoothing length, m.
-VolumeSplat splat_volume(const Snapshot& frame, double spacing, double h, const VolumeGrid& grid,
-                         const std::function<double(std::size_t)>& field);
+// The sources: positions (m) and values, one each; V_j = spacing^3.
+// h: smoothing length, m.
+struct VolumeSources {
+  std::vector<std::array<double, 3>> position;
+  std::vector<double> value;
+};
+VolumeSplat splat_volume(const VolumeSources& sources, double spacing, double h, const VolumeGrid& grid);
 
 }  // namespace flotsam::render

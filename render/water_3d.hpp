@@ -1,6 +1,8 @@
-// The water of a 3D frame as geometry to draw, from the fluid particles
-// (volume_splat.hpp on a lattice half a particle spacing apart over the
-// water plus the kernel's reach): its free surface S = 1/2 as triangles
+// The water of a 3D frame as geometry to draw, from the fluid particles and
+// their mirror images in the tank's walls and floor (volume_splat.hpp on a
+// lattice half a particle spacing apart over the water plus the kernel's
+// reach, half a step off the walls and one point past them, where S = 0): its free surface S = 1/2,
+// flat against the walls, as triangles
 // (marching_tetrahedra.hpp), and the slice, the field and S on the lattice
 // layer in the slice's plane. With a slice, the lattice stops at the plane on
 // the eye's side, so the surface is cut open there and the slice closes it

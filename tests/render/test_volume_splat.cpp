@@ -3,14 +3,13 @@
 // Shepard value of f = x is x there within a thousandth of the spacing
 // (first-order consistent where the particles are symmetric); S falls below
 // 1/2 about where the block ends (within half a spacing) and is 0 beyond the
-// kernel's reach; wall and body particles and NaN values add nothing.
+// kernel's reach; the order of the sources is the order of the sums.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "volume_splat.hpp"
 
-using namespace flotsam;
 using namespace flotsam::render;
 
 namespace {
@@ -18,23 +17,15 @@ namespace {
 constexpr double kDx = 0.02;
 constexpr int kN = 12;  // particles a side, block [0, kN dx]^3 (centres at dx/2 + i dx)
 
-Snapshot block(bool extras) {
-  Snapshot s;
-  s.dimension = 3;
-  auto add = [&](double x, double y, double z, std::uint8_t kind, float p) {
-    s.x.push_back(static_cast<float>(x)), s.y.push_back(static_cast<float>(y)), s.z.push_back(static_cast<float>(z));
-    s.vx.push_back(0.0f), s.vy.push_back(0.0f), s.vz.push_back(0.0f);
-    s.pressure.push_back(p), s.density.push_back(1000.0f), s.kind.push_back(kind);
-    s.id.push_back(static_cast<std::uint32_t>(s.id.size()));
-  };
+// The block's particles, each with the value f = x
+VolumeSources block() {
+  VolumeSources s;
   for (int k = 0; k < kN; ++k)
     for (int j = 0; j < kN; ++j)
-      for (int i = 0; i < kN; ++i) add(kDx * (i + 0.5), kDx * (j + 0.5), kDx * (k + 0.5), 0, 0.0f);
-  if (extras) {
-    add(0.12, 0.12, 0.12, 1, 0.0f);          // a wall particle at the centre
-    add(0.12, 0.12, 0.13, 2, 0.0f);          // a body particle
-    add(0.12, 0.13, 0.12, 0, std::nanf(""));  // fluid with a NaN value
-  }
+      for (int i = 0; i < kN; ++i) {
+        s.position.push_back({kDx * (i + 0.5), kDx * (j + 0.5), kDx * (k + 0.5)});
+        s.value.push_back(kDx * (i + 0.5));
+      }
   return s;
 }
 
@@ -44,34 +35,25 @@ TEST(VolumeSplat, KernelSumAndShepardValueInAndAroundABlock) {
   const double h = 1.3 * kDx;
   // A line of points along x through the block's centre, a quarter spacing apart
   const VolumeGrid g{{-0.06, 0.12, 0.12}, 0.25 * kDx, {61, 1, 1}};
-  for (const bool extras : {false, true}) {
-    const Snapshot s = block(extras);
-    const VolumeSplat v = splat_volume(s, kDx, h, g, [&](std::size_t p) {
-      return std::isnan(s.pressure[p]) ? std::nan("") : static_cast<double>(s.x[p]);
-    });
-    ASSERT_EQ(v.kernel_sum.size(), g.size());
-    const std::size_t centre = 36;  // x = 0.12
-    EXPECT_NEAR(g.point(36, 0, 0)[0], 0.12, 1e-12);
-    EXPECT_NEAR(v.kernel_sum[centre], 1.0, 0.02);
-    EXPECT_NEAR(v.weighted[centre] / v.kernel_sum[centre], 0.12, 1e-3 * kDx);
-    // The edge S = 1/2 near the block's face x = 0, nothing past 2h from the last particle
-    double edge = -1.0;
-    for (int i = 0; i + 1 < g.n[0]; ++i)
-      if (v.kernel_sum[static_cast<std::size_t>(i)] < 0.5 && v.kernel_sum[static_cast<std::size_t>(i + 1)] >= 0.5)
-        edge = g.point(i, 0, 0)[0];
-    EXPECT_NEAR(edge, 0.0, 0.5 * kDx);
-    for (int i = 0; i < g.n[0]; ++i) {
-      if (g.point(i, 0, 0)[0] < 0.5 * kDx - 2.0 * h - 1e-9) {
-        EXPECT_EQ(v.kernel_sum[static_cast<std::size_t>(i)], 0.0);
-      }
+  const VolumeSplat v = splat_volume(block(), kDx, h, g);
+  ASSERT_EQ(v.kernel_sum.size(), g.size());
+  const std::size_t centre = 36;  // x = 0.12
+  EXPECT_NEAR(g.point(36, 0, 0)[0], 0.12, 1e-12);
+  EXPECT_NEAR(v.kernel_sum[centre], 1.0, 0.02);
+  EXPECT_NEAR(v.weighted[centre] / v.kernel_sum[centre], 0.12, 1e-3 * kDx);
+  // The edge S = 1/2 near the block's face x = 0, nothing past 2h from the last particle
+  double edge = -1.0;
+  for (int i = 0; i + 1 < g.n[0]; ++i)
+    if (v.kernel_sum[static_cast<std::size_t>(i)] < 0.5 && v.kernel_sum[static_cast<std::size_t>(i + 1)] >= 0.5)
+      edge = g.point(i, 0, 0)[0];
+  EXPECT_NEAR(edge, 0.0, 0.5 * kDx);
+  for (int i = 0; i < g.n[0]; ++i) {
+    if (g.point(i, 0, 0)[0] < 0.5 * kDx - 2.0 * h - 1e-9) {
+      EXPECT_EQ(v.kernel_sum[static_cast<std::size_t>(i)], 0.0);
     }
   }
-  // The extras change nothing
-  const VolumeSplat a = splat_volume(block(false), kDx, h, g, [](std::size_t) { return 1.0; });
-  const Snapshot with = block(true);
-  const VolumeSplat b = splat_volume(with, kDx, h, g, [&](std::size_t p) {
-    return std::isnan(with.pressure[p]) ? std::nan("") : 1.0;
-  });
-  EXPECT_EQ(a.kernel_sum, b.kernel_sum);
-  EXPECT_EQ(a.weighted, b.weighted);
+  // The same sources give the same bits
+  const VolumeSplat again = splat_volume(block(), kDx, h, g);
+  EXPECT_EQ(again.kernel_sum, v.kernel_sum);
+  EXPECT_EQ(again.weighted, v.weighted);
 }

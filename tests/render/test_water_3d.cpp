@@ -1,5 +1,6 @@
 // water_picture_3d (render/water_3d.hpp), no GL: the surface of a block of
-// water lies where the block ends (within a spacing) and, with a slice, only
+// water lies where the block ends (within a spacing), flat against the
+// tank's walls and floor (the mirror images) and, with a slice, only
 // on the plane's far side from the eye; the slice's corners are on its
 // plane, its texels hold S about 1 and the field (hydrostatic pressure)
 // inside the water; the same frame gives the same numbers; no surface when
@@ -60,6 +61,18 @@ TEST(Water3d, SurfaceWhereTheBlockEnds) {
     const double out = std::max({-p[0], p[0] - 1.0, -p[1], p[1] - 0.6, -p[2], p[2] - 0.4});
     ASSERT_LT(std::abs(out), kDx) << p[0] << "," << p[1] << "," << p[2];
   }
+  // Against the walls x = 0 and the floor the surface is flat: every vertex
+  // within a quarter spacing of x = 0 with y, z inside the block by more
+  // than 2h is on the wall (the lattice is half a step off it: within a tenth of a step)
+  std::size_t on_wall = 0;
+  for (std::size_t v = 0; v < w.surface.size(); v += kSurfaceVertexFloats) {
+    const double x = w.surface[v], y = w.surface[v + 1], z = w.surface[v + 2];
+    if (x > 0.25 * kDx || y < 0.12 || y > 0.48 || z < 0.12 || z > 0.28) continue;
+    ++on_wall;
+    EXPECT_NEAR(x, 0.0, 0.1 * kSurfaceStepPerSpacing * kDx);
+    EXPECT_NEAR(w.surface[v + 3], -1.0, 1e-3);  // facing out of the water, into the wall
+  }
+  EXPECT_GT(on_wall, 50u);
   EXPECT_EQ(water_picture_3d(f, st, {-1.0, -2.0, 1.5}).surface, w.surface);  // the same numbers again
   FrameStyle particles = st;
   particles.water = WaterDraw::particles;
@@ -86,13 +99,15 @@ TEST(Water3d, SliceCutsTheSurfaceOnTheEyesSide) {
     EXPECT_GT(w.slice_corners[2][2], 0.4);
     const auto [nu, nv] = w.slice_size;
     ASSERT_EQ(w.slice_texels.size(), 2u * static_cast<std::size_t>(nu) * static_cast<std::size_t>(nv));
-    // Texel nearest to (x, z) = (0.5, 0.2): pressure rho g (0.4 - 0.2) within 2%
+    // The texel nearest to (x, z) = (0.5, 0.2): the pressure rho g (0.4 - z) within 2%
     const double step = (w.slice_corners[1][0] - w.slice_corners[0][0]) / (nu - 1);
     const int iu = static_cast<int>(std::lround((0.5 - w.slice_corners[0][0]) / step));
     const int iv = static_cast<int>(std::lround((0.2 - w.slice_corners[0][2]) / step));
     const std::size_t t = 2 * (static_cast<std::size_t>(iv) * static_cast<std::size_t>(nu) + static_cast<std::size_t>(iu));
     EXPECT_NEAR(w.slice_texels[t + 1], 1.0, 0.03);
-    EXPECT_NEAR(w.slice_texels[t], kRhoG * 0.2, 0.02 * kRhoG * 0.2);
+    const double z = w.slice_corners[0][2] + iv * step;
+    EXPECT_NEAR(z, 0.2, 0.5 * step);
+    EXPECT_NEAR(w.slice_texels[t], kRhoG * (kDepth - z), 0.02 * kRhoG * (kDepth - z));
     EXPECT_FLOAT_EQ(w.slice_texels[1], 0.0f);  // the lattice's corner is out of the water's reach
   }
   // A slice alone (no surface): one layer
