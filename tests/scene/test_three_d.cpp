@@ -493,5 +493,43 @@ TEST(Scene3D, ViewErrors) {
   EXPECT_NE(two_d.message.find("[view] is for 3D cases"), std::string::npos) << two_d.message;
 }
 
+// [view] water, surface_color and slice (render/water_3d.hpp): they reach
+// the scene and save and load back; unset: the free surface coloured by the
+// field, no slice; a slice outside the tank, its `at` without a normal and
+// unknown names are errors at the key
+TEST(Scene3D, ViewWaterAndSliceKeys) {
+  const Scene s = load_case_string(
+      with_minimal_3d("[view]\nwater = \"particles\"\nsurface_color = \"plain\"\nslice = { normal = \"y\", at = 0.25 }\n"),
+      "case.toml");
+  ASSERT_TRUE(s.view.has_value());
+  EXPECT_EQ(s.view->water, WaterLook::particles);
+  EXPECT_EQ(s.view->surface_color, SurfaceColor::plain);
+  EXPECT_EQ(s.view->slice.normal, SliceNormal::y);
+  EXPECT_EQ(s.view->slice.at, 0.25);
+  const Scene back = load_case_string(save_case(s), "saved.toml");
+  ASSERT_TRUE(back.view.has_value());
+  EXPECT_EQ(back.view->water, WaterLook::particles);
+  EXPECT_EQ(back.view->surface_color, SurfaceColor::plain);
+  EXPECT_EQ(back.view->slice.normal, SliceNormal::y);
+  EXPECT_EQ(back.view->slice.at, 0.25);
+  const Scene d = load_case_string(with_minimal_3d("[view]\nfov_deg = 40.0\n"), "case.toml");
+  EXPECT_EQ(d.view->water, WaterLook::surface);
+  EXPECT_EQ(d.view->surface_color, SurfaceColor::field);
+  EXPECT_EQ(d.view->slice.normal, SliceNormal::none);
+  EXPECT_FALSE(d.view->slice.at.has_value());
+
+  const CaseError out = load_error(with_minimal_3d("[view]\nslice = { normal = \"y\", at = 1.5 }\n"));
+  EXPECT_EQ(out.key, "view.slice.at");
+  EXPECT_EQ(out.line, 9);
+  EXPECT_NE(out.message.find("the slice at 1.5 m is not inside the tank: 0 < at < 1 m along y"), std::string::npos)
+      << out.message;
+  const CaseError alone = load_error(with_minimal_3d("[view]\nslice = { at = 0.5 }\n"));
+  EXPECT_EQ(alone.key, "view.slice.at");
+  const CaseError water = load_error(with_minimal_3d("[view]\nwater = \"foam\"\n"));
+  expect_at(water, 9, 9, "view.water");
+  const CaseError normal = load_error(with_minimal_3d("[view]\nslice = { normal = \"w\" }\n"));
+  EXPECT_EQ(normal.key, "view.slice.normal");
+}
+
 }  // namespace
 }  // namespace flotsam
