@@ -21,6 +21,7 @@
 
 #include "exit_codes.hpp"
 #include "frame_size.hpp"
+#include "key_value.hpp"
 #include "bodies_csv.hpp"
 #include "gauges_csv.hpp"
 #include "moorings_csv.hpp"
@@ -59,13 +60,7 @@ CLI::App* add_run_subcommand(CLI::App& app, RunOptions& options) {
                   "Override a case key by its dotted path, e.g. fluid.spacing=0.005")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false)
-      ->check(CLI::Validator(
-          [](std::string& v) -> std::string {
-            const auto eq = v.find('=');
-            if (eq == std::string::npos || eq == 0) return "expected KEY=VALUE, got '" + v + "'";
-            return {};
-          },
-          "KEY=VALUE"));
+      ->check(key_value_validator());
   run->add_option("--threads", options.threads, "OpenMP threads (default: all cores)")
       ->type_name("N")
       ->check(CLI::Validator(

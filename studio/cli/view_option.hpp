@@ -12,6 +12,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "key_value.hpp"
+
 namespace flotsam::cli {
 
 // Appends "view.KEY=VALUE" to `overrides` for each --view
@@ -24,13 +26,7 @@ inline void add_view_option(CLI::App& app, std::vector<std::string>& overrides) 
          "Set a key of the [view] table (3D camera, water, slice), e.g. fov_deg=20; as --set view.KEY=VALUE")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false)
-      ->check(CLI::Validator(
-          [](std::string& v) -> std::string {
-            const auto eq = v.find('=');
-            if (eq == std::string::npos || eq == 0) return "expected KEY=VALUE of [view], got '" + v + "'";
-            return {};
-          },
-          "KEY=VALUE"));
+      ->check(key_value_validator("KEY=VALUE of [view]"));
 }
 
 }  // namespace flotsam::cli

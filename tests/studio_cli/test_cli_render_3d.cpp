@@ -17,6 +17,7 @@
 
 #include "camera.hpp"
 #include "cli_support.hpp"
+#include "render_3d_support.hpp"
 #include "colormap.hpp"
 #include "image.hpp"
 #include "record/reader.hpp"
@@ -29,6 +30,9 @@ using namespace flotsam;
 
 namespace {
 
+using render_3d_test::bytes;
+using render_3d_test::shaded_entry;
+
 constexpr std::array<int, 2> kSize{480, 300};
 const std::string kRun = std::string("run ") + FLOTSAM_SOURCE_DIR +
                          "/cases/hydrostatic-3d.toml -o out --set case.end_time=0.04 --set case.output_interval=0.02"
@@ -36,11 +40,6 @@ const std::string kRun = std::string("run ") + FLOTSAM_SOURCE_DIR +
 
 cli_test::CliResult run_flotsam(const std::string& args, const fs::path& cwd) {
   return cli_test::run_in(FLOTSAM_EXE, args, cwd);
-}
-
-std::string bytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 std::string png(std::size_t k) {
@@ -57,18 +56,6 @@ void expect_replay_equal(const fs::path& dir, std::size_t frames) {
     ASSERT_TRUE(fs::exists(dir / "replay" / png(k)));
     EXPECT_EQ(bytes(dir / "out/frames" / png(k)), bytes(dir / "replay" / png(k)));
   }
-}
-
-// A colour-table entry shaded by a factor in [ambient, 1], within 2.5 per channel
-bool shaded_entry(const render::ColorTable& table, render::Rgb px) {
-  for (const render::Rgb& c : table) {
-    const double cc = 1.0 * c.r * c.r + 1.0 * c.g * c.g + 1.0 * c.b * c.b;
-    if (cc <= 0.0) continue;
-    const double k = (1.0 * px.r * c.r + 1.0 * px.g * c.g + 1.0 * px.b * c.b) / cc;
-    if (k < render::kAmbient - 0.01 || k > 1.01) continue;
-    if (std::max({std::abs(px.r - k * c.r), std::abs(px.g - k * c.g), std::abs(px.b - k * c.b)}) < 2.5) return true;
-  }
-  return false;
 }
 
 }  // namespace

@@ -1,0 +1,35 @@
+// Helpers of the 3D frame tests (test_cli_render_3d.cpp, test_cli_view_3d.cpp):
+// a file's bytes, and whether a pixel is a colour-table entry shaded by a
+// diffuse factor in [ambient, 1] (the spheres' and the surface's light).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "colormap.hpp"
+#include "scene_3d.hpp"
+
+namespace render_3d_test {
+
+inline std::string bytes(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Within 2.5 per channel of k c for an entry c and k in [ambient, 1]
+inline bool shaded_entry(const flotsam::render::ColorTable& table, flotsam::render::Rgb px) {
+  for (const flotsam::render::Rgb& c : table) {
+    const double cc = 1.0 * c.r * c.r + 1.0 * c.g * c.g + 1.0 * c.b * c.b;
+    if (cc <= 0.0) continue;
+    const double k = (1.0 * px.r * c.r + 1.0 * px.g * c.g + 1.0 * px.b * c.b) / cc;
+    if (k < flotsam::render::kAmbient - 0.01 || k > 1.01) continue;
+    if (std::max({std::abs(px.r - k * c.r), std::abs(px.g - k * c.g), std::abs(px.b - k * c.b)}) < 2.5) return true;
+  }
+  return false;
+}
+
+}  // namespace render_3d_test
