@@ -251,14 +251,15 @@ void Scene3dPass::draw(const Snapshot& frame, const FrameStyle& st, const FrameL
   if (has_z) water_.draw(water_picture_3d(frame, st, pose.eye), st, pose, view, proj, lut);
 
   // Particles: bodies (and fluid, when the water is drawn as particles) as
-  // spheres, in particle order (walls left out; fluid cut away by the slice)
+  // spheres, in particle order (walls left out; those on the eye's side of
+  // the slice cut away)
   particles_.clear();
   particles_.reserve(frame.size() * 5);
   for (std::size_t i = 0; i < frame.size() && has_z; ++i) {
     if (frame.kind[i] == 1) continue;
     if (!std::isfinite(frame.x[i]) || !std::isfinite(frame.y[i]) || !std::isfinite(frame.z[i])) continue;
-    if (frame.kind[i] == 0 && (st.water != WaterDraw::particles || cut_by_slice(st, pose.eye, {frame.x[i], frame.y[i], frame.z[i]})))
-      continue;
+    if (frame.kind[i] == 0 && st.water != WaterDraw::particles) continue;
+    if (cut_by_slice(st, pose.eye, {frame.x[i], frame.y[i], frame.z[i]})) continue;
     const auto value = static_cast<float>(field_value_3d(frame, st.field, i));
     float kind = frame.kind[i] == 0 ? 0.0f : 2.0f;
     if (frame.kind[i] == 0 && !std::isfinite(value)) kind = 3.0f;

@@ -35,7 +35,7 @@ struct WaterPicture3d {
 // The field value a frame shows of fluid particle p (|v| of all three components for velocity)
 double field_value_3d(const Snapshot& frame, Field field, std::size_t p);
 
-// Whether a fluid particle at p is cut away by the slice (on the eye's side of its plane)
+// Whether a particle at p is cut away by the slice (on the eye's side of its plane)
 bool cut_by_slice(const FrameStyle& style, const Vec3& eye, const Vec3& p);
 
 // What of it the style draws: the surface when style.water is surface, the

@@ -165,7 +165,6 @@ void WaterPass3d::draw(const WaterPicture3d& water, const FrameStyle& st, const 
   if (!water.slice_texels.empty()) {
     const auto [nu, nv] = water.slice_size;
     glBindTexture(GL_TEXTURE_2D, slice_tex_);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RG32F, nu, nv, 0, GL_RG, GL_FLOAT, water.slice_texels.data());
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);

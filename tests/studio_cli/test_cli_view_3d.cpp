@@ -30,17 +30,12 @@ using namespace flotsam;
 namespace {
 
 using render_3d_test::bytes;
+using render_3d_test::run_flotsam;
 using render_3d_test::shaded_entry;
 
-constexpr std::array<int, 2> kSize{480, 300};
-const std::string kRun = std::string("run ") + FLOTSAM_SOURCE_DIR +
-                         "/cases/hydrostatic-3d.toml -o out --set case.end_time=0.02 --set case.output_interval=0.02"
-                         " --set fluid.spacing=0.03 --field pressure --size 480x300 --quiet --threads 1";
+using render_3d_test::kSize;
+const std::string kRun = render_3d_test::hydrostatic_run("0.02");
 const std::string kRender = "render out/run.h5 --field pressure --size 480x300 --quiet";
-
-cli_test::CliResult run_flotsam(const std::string& args, const fs::path& cwd) {
-  return cli_test::run_in(FLOTSAM_EXE, args, cwd);
-}
 
 // Where the frames' style puts world points (pixels, origin top left)
 struct Projector {
