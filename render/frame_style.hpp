@@ -62,6 +62,7 @@ struct MooringLine {
 struct GaugeLine {
   std::string name;
   double x = 0.0;  // m
+  double y = 0.0;  // m (3D: the vertical line at x, y)
 };
 struct SceneOverlay {
   std::vector<BodyOutline> bodies;

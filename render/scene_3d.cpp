@@ -289,38 +289,39 @@ void Scene3dPass::draw(const Snapshot& frame, const FrameStyle& st, const FrameL
                GL_STREAM_DRAW);
   glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(particles_.size() / 5));
 
-  // Edges over what they are in front of, as wide as the text's pixels
-  const std::vector<float> edges = tank_edges(st);
+  // Lines as wide as the text's pixels: drawn text_scale^2 times, moved by whole pixels
   glUseProgram(flat_program_);
-  const auto ec = unit(kTankEdgeColor);
-  glUniform3f(glGetUniformLocation(flat_program_, "u_color"), ec[0], ec[1], ec[2]);
   glBindVertexArray(flat_vao_);
   glBindBuffer(GL_ARRAY_BUFFER, flat_vbo_);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(edges.size() * sizeof(float)), edges.data(), GL_STREAM_DRAW);
-  glDepthFunc(GL_LEQUAL);
-  glDepthMask(GL_FALSE);
-  for (int ox = 0; ox < l.text_scale; ++ox)
-    for (int oy = 0; oy < l.text_scale; ++oy) {
-      glUniform2f(glGetUniformLocation(flat_program_, "u_offset"), 2.0f * static_cast<float>(ox) / static_cast<float>(pw),
-                  2.0f * static_cast<float>(oy) / static_cast<float>(ph));
-      glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(edges.size() / 3));
-    }
-
-  // Mooring lines over everything (they are mostly under water), as in 2D
-  const std::vector<float> moorings = st.outlines ? mooring_lines(frame, st) : std::vector<float>{};
-  if (!moorings.empty()) {
-    const auto mc = unit(kMooringColor);
-    glUniform3f(glGetUniformLocation(flat_program_, "u_color"), mc[0], mc[1], mc[2]);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(moorings.size() * sizeof(float)), moorings.data(),
-                 GL_STREAM_DRAW);
-    glDisable(GL_DEPTH_TEST);
+  const auto wide_lines = [&](const std::vector<float>& v, Rgb color) {
+    if (v.empty()) return;
+    const auto c = unit(color);
+    glUniform3f(glGetUniformLocation(flat_program_, "u_color"), c[0], c[1], c[2]);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(float)), v.data(), GL_STREAM_DRAW);
     for (int ox = 0; ox < l.text_scale; ++ox)
       for (int oy = 0; oy < l.text_scale; ++oy) {
         glUniform2f(glGetUniformLocation(flat_program_, "u_offset"), 2.0f * static_cast<float>(ox) / static_cast<float>(pw),
                     2.0f * static_cast<float>(oy) / static_cast<float>(ph));
-        glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(moorings.size() / 3));
+        glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(v.size() / 3));
       }
-  }
+  };
+
+  // Edges over what they are in front of
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_FALSE);
+  wide_lines(tank_edges(st), kTankEdgeColor);
+
+  // Wave gauges (outlines on): vertical lines from the floor to the tank's
+  // top at their (x, y), where nothing is in front of them (so above the water)
+  std::vector<float> gauges;
+  for (const GaugeLine& g : st.outlines ? st.overlay.gauges : std::vector<GaugeLine>{})
+    for (const double z : {st.tank_min[2], st.tank_max[2]})
+      gauges.insert(gauges.end(), {static_cast<float>(g.x), static_cast<float>(g.y), static_cast<float>(z)});
+  wide_lines(gauges, kGaugeColor);
+
+  // Mooring lines over everything (they are mostly under water), as in 2D
+  glDisable(GL_DEPTH_TEST);
+  wide_lines(st.outlines ? mooring_lines(frame, st) : std::vector<float>{}, kMooringColor);
 
   // Back to the state the rest of the frame is drawn in
   glDepthMask(GL_TRUE);

@@ -92,7 +92,8 @@ render::FrameStyle frame_style_for(const record::RunInfo& info, render::Field fi
   if (three_d) {
     s.dimension = 3;
     tank_and_camera(info, view_overrides, s);
-    return s;  // 3D bodies have no outline yet; gauges are not drawn in 3D yet
+    for (const record::SeriesSite& g : info.gauges) s.overlay.gauges.push_back({g.name, g.x, g.y});
+    return s;  // 3D bodies have no outline yet
   }
   for (const record::BodyGeometry& b : info.body_geometry) s.overlay.bodies.push_back({b.name, b.outline, b.paddle});
   for (const record::SeriesSite& g : info.gauges) s.overlay.gauges.push_back({g.name, g.x});

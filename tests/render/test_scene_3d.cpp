@@ -264,3 +264,19 @@ TEST_F(Scene3dTest, MooringLineAtTheTurnedAttachment) {
   const Image off = r.render(f);
   for (const double z : {0.1, 0.3, 0.5}) EXPECT_FALSE(near_colour(off, pixel_of(st, {0.5, 0.4, z}), kMooringColor));
 }
+
+// A wave gauge is a light blue vertical line at its (x, y) above the water
+// (hidden in it: depth-tested), and not there with outlines off
+TEST_F(Scene3dTest, GaugeLineAboveTheWater) {
+  FrameStyle st = style_3d();
+  st.overlay.gauges.push_back({"g1", 0.7, 0.3});
+  Renderer r(st);
+  const Image img = r.render(water_frame());
+  for (const double z : {0.55, 0.65, 0.75})
+    EXPECT_TRUE(near_colour(img, pixel_of(st, {0.7, 0.3, z}), kGaugeColor)) << "z = " << z;
+  EXPECT_FALSE(near_colour(img, pixel_of(st, {0.7, 0.3, 0.2}), kGaugeColor, 0));  // inside the water
+  st.outlines = false;
+  r.set_style(st);
+  const Image off = r.render(water_frame());
+  for (const double z : {0.55, 0.65, 0.75}) EXPECT_FALSE(near_colour(off, pixel_of(st, {0.7, 0.3, z}), kGaugeColor));
+}
