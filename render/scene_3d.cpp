@@ -8,6 +8,7 @@
 
 #include "gl_program.hpp"
 #include "renderer.hpp"
+#include "water_3d.hpp"
 
 namespace flotsam::render {
 
@@ -155,6 +156,12 @@ std::vector<float> mooring_lines(const Snapshot& frame, const FrameStyle& st) {
 
 }  // namespace
 
+std::array<float, 3> light_direction() {
+  // From the upper left, in front
+  const float ln = std::sqrt(0.4f * 0.4f + 0.6f * 0.6f + 0.7f * 0.7f);
+  return {-0.4f / ln, 0.6f / ln, 0.7f / ln};
+}
+
 CameraPose frame_pose(const FrameStyle& style, const FrameLayout& layout) {
   const double pw = layout.plot[2] - layout.plot[0], ph = layout.plot[3] - layout.plot[1];
   return frame_camera(style.camera, style.tank_min, style.tank_max, pw / std::max(1.0, ph));
@@ -239,21 +246,21 @@ void Scene3dPass::draw(const Snapshot& frame, const FrameStyle& st, const FrameL
   }
   glDisable(GL_POLYGON_OFFSET_FILL);
 
-  // Particles: fluid and bodies as spheres, in particle order (walls left out)
+  // The water's surface and the slice
+  const bool has_z = frame.z.size() == frame.size() && frame.vz.size() == frame.size();
+  if (has_z) water_.draw(water_picture_3d(frame, st, pose.eye), st, pose, view, proj, lut);
+
+  // Particles: bodies (and fluid, when the water is drawn as particles) as
+  // spheres, in particle order (walls left out; those on the eye's side of
+  // the slice cut away)
   particles_.clear();
   particles_.reserve(frame.size() * 5);
-  const bool has_z = frame.z.size() == frame.size() && frame.vz.size() == frame.size();
   for (std::size_t i = 0; i < frame.size() && has_z; ++i) {
     if (frame.kind[i] == 1) continue;
     if (!std::isfinite(frame.x[i]) || !std::isfinite(frame.y[i]) || !std::isfinite(frame.z[i])) continue;
-    float value = 0.0f;
-    switch (st.field) {
-      case Field::velocity:
-        value = std::sqrt(frame.vx[i] * frame.vx[i] + frame.vy[i] * frame.vy[i] + frame.vz[i] * frame.vz[i]);
-        break;
-      case Field::pressure: value = frame.pressure[i]; break;
-      case Field::density: value = frame.density[i]; break;
-    }
+    if (frame.kind[i] == 0 && st.water != WaterDraw::particles) continue;
+    if (cut_by_slice(st, pose.eye, {frame.x[i], frame.y[i], frame.z[i]})) continue;
+    const auto value = static_cast<float>(field_value_3d(frame, st.field, i));
     float kind = frame.kind[i] == 0 ? 0.0f : 2.0f;
     if (frame.kind[i] == 0 && !std::isfinite(value)) kind = 3.0f;
     particles_.insert(particles_.end(), {frame.x[i], frame.y[i], frame.z[i], std::isfinite(value) ? value : 0.0f, kind});
@@ -269,9 +276,8 @@ void Scene3dPass::draw(const Snapshot& frame, const FrameStyle& st, const FrameL
   const auto body = unit(kBodyColor), bad = unit(kInvalidColor);
   glUniform3f(uloc("u_body"), body[0], body[1], body[2]);
   glUniform3f(uloc("u_invalid"), bad[0], bad[1], bad[2]);
-  // The light: from the upper left, in front (eye space)
-  const float ln = std::sqrt(0.4f * 0.4f + 0.6f * 0.6f + 0.7f * 0.7f);
-  glUniform3f(uloc("u_light"), -0.4f / ln, 0.6f / ln, 0.7f / ln);
+  const std::array<float, 3> light = light_direction();
+  glUniform3f(uloc("u_light"), light[0], light[1], light[2]);
   glUniform2f(uloc("u_shade"), kAmbient, kDiffuse);
   glUniform1i(uloc("u_lut"), 0);
   glActiveTexture(GL_TEXTURE0);
@@ -283,38 +289,39 @@ void Scene3dPass::draw(const Snapshot& frame, const FrameStyle& st, const FrameL
                GL_STREAM_DRAW);
   glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(particles_.size() / 5));
 
-  // Edges over what they are in front of, as wide as the text's pixels
-  const std::vector<float> edges = tank_edges(st);
+  // Lines as wide as the text's pixels: drawn text_scale^2 times, moved by whole pixels
   glUseProgram(flat_program_);
-  const auto ec = unit(kTankEdgeColor);
-  glUniform3f(glGetUniformLocation(flat_program_, "u_color"), ec[0], ec[1], ec[2]);
   glBindVertexArray(flat_vao_);
   glBindBuffer(GL_ARRAY_BUFFER, flat_vbo_);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(edges.size() * sizeof(float)), edges.data(), GL_STREAM_DRAW);
-  glDepthFunc(GL_LEQUAL);
-  glDepthMask(GL_FALSE);
-  for (int ox = 0; ox < l.text_scale; ++ox)
-    for (int oy = 0; oy < l.text_scale; ++oy) {
-      glUniform2f(glGetUniformLocation(flat_program_, "u_offset"), 2.0f * static_cast<float>(ox) / static_cast<float>(pw),
-                  2.0f * static_cast<float>(oy) / static_cast<float>(ph));
-      glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(edges.size() / 3));
-    }
-
-  // Mooring lines over everything (they are mostly under water), as in 2D
-  const std::vector<float> moorings = st.outlines ? mooring_lines(frame, st) : std::vector<float>{};
-  if (!moorings.empty()) {
-    const auto mc = unit(kMooringColor);
-    glUniform3f(glGetUniformLocation(flat_program_, "u_color"), mc[0], mc[1], mc[2]);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(moorings.size() * sizeof(float)), moorings.data(),
-                 GL_STREAM_DRAW);
-    glDisable(GL_DEPTH_TEST);
+  const auto wide_lines = [&](const std::vector<float>& v, Rgb color) {
+    if (v.empty()) return;
+    const auto c = unit(color);
+    glUniform3f(glGetUniformLocation(flat_program_, "u_color"), c[0], c[1], c[2]);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(float)), v.data(), GL_STREAM_DRAW);
     for (int ox = 0; ox < l.text_scale; ++ox)
       for (int oy = 0; oy < l.text_scale; ++oy) {
         glUniform2f(glGetUniformLocation(flat_program_, "u_offset"), 2.0f * static_cast<float>(ox) / static_cast<float>(pw),
                     2.0f * static_cast<float>(oy) / static_cast<float>(ph));
-        glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(moorings.size() / 3));
+        glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(v.size() / 3));
       }
-  }
+  };
+
+  // Edges over what they are in front of
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_FALSE);
+  wide_lines(tank_edges(st), kTankEdgeColor);
+
+  // Wave gauges (outlines on): vertical lines from the floor to the tank's
+  // top at their (x, y), where nothing is in front of them (so above the water)
+  std::vector<float> gauges;
+  for (const GaugeLine& g : st.outlines ? st.overlay.gauges : std::vector<GaugeLine>{})
+    for (const double z : {st.tank_min[2], st.tank_max[2]})
+      gauges.insert(gauges.end(), {static_cast<float>(g.x), static_cast<float>(g.y), static_cast<float>(z)});
+  wide_lines(gauges, kGaugeColor);
+
+  // Mooring lines over everything (they are mostly under water), as in 2D
+  glDisable(GL_DEPTH_TEST);
+  wide_lines(st.outlines ? mooring_lines(frame, st) : std::vector<float>{}, kMooringColor);
 
   // Back to the state the rest of the frame is drawn in
   glDepthMask(GL_TRUE);

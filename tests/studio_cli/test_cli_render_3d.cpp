@@ -1,9 +1,11 @@
 // PNG frames of a 3D run (cases/hydrostatic-3d.toml, coarse and short):
 // `flotsam run` writes them, `flotsam render RUN.h5` writes the same bytes;
 // a frame shows the water where the tank is (shaded colour-map entries, warm
-// below the surface) and background outside the tank's picture; a [view]
-// given with --set changes the picture and replays the same; a bad [view] is
-// exit 1 naming the key.
+// below the surface) and background outside the tank's picture, as particles
+// (--view water=particles) or as its free surface (the default); a [view]
+// given with --set or --view changes the picture and replays the same; the
+// slice shows exact colour-table entries on its plane; a bad [view] or
+// --view is exit 1 naming the key.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,6 +17,7 @@
 
 #include "camera.hpp"
 #include "cli_support.hpp"
+#include "render_3d_support.hpp"
 #include "colormap.hpp"
 #include "image.hpp"
 #include "record/reader.hpp"
@@ -27,19 +30,12 @@ using namespace flotsam;
 
 namespace {
 
-constexpr std::array<int, 2> kSize{480, 300};
-const std::string kRun = std::string("run ") + FLOTSAM_SOURCE_DIR +
-                         "/cases/hydrostatic-3d.toml -o out --set case.end_time=0.04 --set case.output_interval=0.02"
-                         " --set fluid.spacing=0.03 --field pressure --size 480x300 --quiet --threads 1";
+using render_3d_test::bytes;
+using render_3d_test::run_flotsam;
+using render_3d_test::shaded_entry;
 
-cli_test::CliResult run_flotsam(const std::string& args, const fs::path& cwd) {
-  return cli_test::run_in(FLOTSAM_EXE, args, cwd);
-}
-
-std::string bytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using render_3d_test::kSize;
+const std::string kRun = render_3d_test::hydrostatic_run("0.04");
 
 std::string png(std::size_t k) {
   char buf[32];
@@ -57,23 +53,11 @@ void expect_replay_equal(const fs::path& dir, std::size_t frames) {
   }
 }
 
-// A colour-table entry shaded by a factor in [ambient, 1], within 2.5 per channel
-bool shaded_entry(const render::ColorTable& table, render::Rgb px) {
-  for (const render::Rgb& c : table) {
-    const double cc = 1.0 * c.r * c.r + 1.0 * c.g * c.g + 1.0 * c.b * c.b;
-    if (cc <= 0.0) continue;
-    const double k = (1.0 * px.r * c.r + 1.0 * px.g * c.g + 1.0 * px.b * c.b) / cc;
-    if (k < render::kAmbient - 0.01 || k > 1.01) continue;
-    if (std::max({std::abs(px.r - k * c.r), std::abs(px.g - k * c.g), std::abs(px.b - k * c.b)}) < 2.5) return true;
-  }
-  return false;
-}
-
 }  // namespace
 
 TEST(CliRender3d, LiveFramesShowTheWaterAndReplayByteForByte) {
   const fs::path dir = cli_test::fresh_test_dir("flotsam_cli_render_3d");
-  const cli_test::CliResult r = run_flotsam(kRun, dir);
+  const cli_test::CliResult r = run_flotsam(kRun + " --view water=particles", dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const cli_test::CliResult p = run_flotsam("render out/run.h5 --field pressure --size 480x300 -o replay", dir);
   ASSERT_EQ(p.code, 0) << p.err;
@@ -127,7 +111,8 @@ TEST(CliRender3d, LiveFramesShowTheWaterAndReplayByteForByte) {
 TEST(CliRender3d, ViewFromTheCaseAndItsErrors) {
   const fs::path dir = cli_test::fresh_test_dir("flotsam_cli_render_3d");
   const cli_test::CliResult r =
-      run_flotsam(kRun + " --set view.projection=orthographic --set \"view.position=[0.15, -1.0, 0.2]\"", dir);
+      run_flotsam(kRun + " --set view.projection=orthographic --set \"view.position=[0.15, -1.0, 0.2]\""
+                         " --view water=particles", dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const cli_test::CliResult p = run_flotsam("render out/run.h5 --field pressure --size 480x300 -o replay", dir);
   ASSERT_EQ(p.code, 0) << p.err;
