@@ -11,6 +11,7 @@ add_library(flotsam_render STATIC
   field_splat.cpp
   overlay_shapes.cpp
   font5x7.cpp
+  line_chart.cpp
   frame_style.cpp
   png_io.cpp
   gl_program.cpp

@@ -26,18 +26,27 @@ add_library(flotsam_cli STATIC
   cli/interrupt.cpp
   cli/gauges_csv.cpp
   cli/probes_csv.cpp
+  cli/outline_csv.cpp
   cli/run_restart.cpp
   cli/video.cpp
   cli/bench_command.cpp
   cli/bench_reference.cpp
   cli/bench_dualsphysics.cpp
-  cli/bench_reference_3d.cpp)
+  cli/bench_reference_3d.cpp
+  cli/validation_cases.cpp
+  cli/validate_hydrostatic.cpp
+  cli/validate_dam_break.cpp
+  cli/validate_lobovsky.cpp
+  cli/validate_command.cpp)
 target_include_directories(flotsam_cli PUBLIC
   ${PROJECT_SOURCE_DIR}/core ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_compile_definitions(flotsam_cli PUBLIC FLOTSAM_VERSION="${PROJECT_VERSION}")
 # flotsam bench reads the dam-break fronts from the source tree unless told (--refdata)
 set_source_files_properties(cli/bench_command.cpp PROPERTIES COMPILE_DEFINITIONS
   FLOTSAM_REFDATA_DIR="${PROJECT_SOURCE_DIR}/tests/validation/refdata")
+# flotsam validate runs the source tree's cases against its reference data unless told (--source, --refdata)
+set_source_files_properties(cli/validate_command.cpp PROPERTIES COMPILE_DEFINITIONS
+  FLOTSAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(flotsam_cli
   PUBLIC flotsam_cli_output flotsam_core CLI11::CLI11 OpenMP::OpenMP_CXX
   PRIVATE flotsam_warnings)

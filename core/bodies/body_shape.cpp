@@ -189,6 +189,41 @@ double signed_distance(const BodyShape& shape, Vec2d point) {
   return inside_polygon(p, point) ? -d : d;
 }
 
+double outline_length(const BodyShape& shape) {
+  if (shape.circle) return 2 * std::numbers::pi * shape.radius;
+  double length = 0.0;
+  for (std::size_t i = 0; i < shape.polygon.size(); ++i)
+    length += norm(sub(shape.polygon[(i + 1) % shape.polygon.size()], shape.polygon[i]));
+  return length;
+}
+
+double arc_length_at(const BodyShape& shape, Vec2d point) {
+  if (shape.circle) {
+    // Angle counter-clockwise from the lowest point, in [0, 2 pi)
+    double a = std::atan2(point[1], point[0]) + 0.5 * std::numbers::pi;
+    if (a < 0) a += 2 * std::numbers::pi;
+    if (a >= 2 * std::numbers::pi) a -= 2 * std::numbers::pi;
+    return a * shape.radius;
+  }
+  // The nearest edge, and the foot of the perpendicular on it
+  const auto& p = shape.polygon;
+  double best = 1e300, s = 0.0, along = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec2d a = p[i], e = sub(p[(i + 1) % p.size()], a);
+    const double len = norm(e);
+    if (len > 0) {
+      const double t = std::clamp(((point[0] - a[0]) * e[0] + (point[1] - a[1]) * e[1]) / (len * len), 0.0, 1.0);
+      const double d = norm(sub(point, {a[0] + t * e[0], a[1] + t * e[1]}));
+      if (d < best) {
+        best = d;
+        s = along + t * len;
+      }
+    }
+    along += len;
+  }
+  return s;
+}
+
 std::vector<Vec2d> sample_body_particles(const BodyShape& shape, double spacing, int layers) {
   std::vector<Vec2d> out;
   if (shape.circle) {

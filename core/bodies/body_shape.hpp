@@ -54,6 +54,15 @@ void body_bounds(const BodyShape& shape, Vec2d& min, Vec2d& max);
 // Signed distance from a body-frame point to the outline: < 0 inside, m.
 double signed_distance(const BodyShape& shape, Vec2d point);
 
+// Length of the outline, m (per metre of width: a perimeter).
+double outline_length(const BodyShape& shape);
+
+// Arc length (m), along the outline counter-clockwise from its start, of the
+// outline point nearest `point` (body frame). The start: a polygon's first
+// vertex (a wedge's keel apex, a box's lower left corner; a polygon given
+// clockwise is reversed, so its last point), a circle's lowest point (0, -R).
+double arc_length_at(const BodyShape& shape, Vec2d point);
+
 // Boundary particles, body frame: `layers` contours at (k + 1/2) spacing
 // inside the outline (so the fluid, kept half a spacing outside, meets the
 // true surface), each sampled at about `spacing` along its length, vertices

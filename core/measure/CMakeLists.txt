@@ -8,6 +8,7 @@ add_library(flotsam_measure STATIC
   hydrostatic_error.cpp
   surge_front.cpp
   interpolation.cpp
+  body_outline.cpp
   probe_pressure.cpp
   wall_sensor.cpp
   wave_gauge.cpp

@@ -268,6 +268,11 @@ std::span<const Param<BodySpec>> body_parameters() {
       param<&B::moment_of_inertia>({.key = "moment_of_inertia", .unit = "kg m^2/m",
                                     .description = "moment of inertia override",
                                     .range = positive()}),
+      param<&B::outline_pressure>({.key = "outline_pressure",
+                                   .description = "write the pressure along the outline at each output time "
+                                                  "(outline_<name>.csv)",
+                                   .dimensions = in_2d,
+                                   .dimension_hint = "the pressure along a body's outline is 2D only so far"}),
   };
   return params;
 }

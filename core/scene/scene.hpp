@@ -168,6 +168,7 @@ struct BodySpec {
   std::optional<Vec3d> centre_of_mass;     // body frame override, m
   std::optional<double> moment_of_inertia; // kg m^2 per metre override
   std::string source_location;   // "file:line:column" of the [[body]] table, for messages
+  bool outline_pressure = false; // 2D: write outline_<name>.csv, the pressure along the outline (measure/body_outline.hpp)
 };
 
 // [[mooring]]

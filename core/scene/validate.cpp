@@ -257,6 +257,12 @@ struct Checker {
       if (!seen.insert(b.name).second) {
         fail(path + ".name", "two bodies are named '" + b.name + "'; body names must be unique");
       }
+      // outline_<name>.csv: the name becomes part of a file name
+      if (b.outline_pressure && b.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                                         "0123456789-_.") != std::string::npos) {
+        fail(path + ".outline_pressure", "the outline's pressure is written to outline_<name>.csv: body '" +
+                                             b.name + "' needs a name of letters, digits, '-', '_' and '.' only");
+      }
       if (b.density && b.mass) fail(path + ".mass", "give density or mass, not both");
       if (!b.density && !b.mass) fail(path, "give the body's density or its mass (exactly one)");
       if (dim == 3 && b.shape.type == ShapeType::cylinder &&

@@ -13,6 +13,7 @@
 #include <thread>
 #include <utility>
 
+#include "measure/body_outline.hpp"
 #include "measure/interpolation.hpp"
 #include "measure/probe_pressure.hpp"
 #include "measure/wave_gauge.hpp"
@@ -163,6 +164,7 @@ struct Session::Impl {
   double run_particle_steps = 0.0;
   std::shared_ptr<OutputSink> sink;   // recording, when set
   std::vector<double> gauge_reference;  // [gauges] surface height at t = 0, m
+  std::vector<BodyOutline> outlines;    // [bodies] outer-layer sites (2D; empty in 3D)
 
   std::thread worker;
 
@@ -260,6 +262,9 @@ struct Session::Impl {
       constants = std::make_shared<const RunConstants>(constants_of(sim->model, s0));
       next_output = next_output_after(0.0, sim->model.output_interval, sim->model.end_time);
       gauge_reference = gauge_heights(s0);
+      outlines.clear();
+      if (sim->model.dimension == 2)
+        for (std::size_t b = 0; b < sim->model.bodies.size(); ++b) outlines.push_back(body_outline(sim->model, b));
       fresh.points.push_back({0.0, s0.bodies, std::vector<double>(gauge_reference.size(), 0.0), probe_pressures(s0)});
     } else {
       st.state = RunState::empty;
@@ -521,7 +526,10 @@ struct Session::Impl {
 
   void publish() {
     auto f = std::make_shared<Frame>();
-    if (sim) f->snapshot = make_snapshot(sim->model, sim->state);
+    if (sim) {
+      f->snapshot = make_snapshot(sim->model, sim->state);
+      for (const BodyOutline& o : outlines) f->outlines.push_back(outline_pressure(o, f->snapshot));
+    }
     f->status = st;
     f->constants = constants;
     f->serial = ++serial;

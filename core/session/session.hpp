@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "scene/scene.hpp"
+#include "measure/body_outline.hpp"
 #include "sim/snapshot.hpp"
 
 namespace flotsam {
@@ -88,6 +89,9 @@ struct Status {
 // What the front end reads: the latest snapshot and the status when it was taken.
 struct Frame {
   Snapshot snapshot;
+  // The pressure along each body's outline in this frame (measure/body_outline.hpp),
+  // [bodies] as in snapshot.bodies; empty in 3D.
+  std::vector<std::vector<OutlineSample>> outlines;
   Status status;
   std::shared_ptr<const RunConstants> constants;  // of this frame's generation
   std::uint64_t serial = 0;      // +1 at every publication

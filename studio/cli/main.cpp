@@ -14,6 +14,7 @@
 #include "bench_command.hpp"
 #include "exit_codes.hpp"
 #include "run_command.hpp"
+#include "validate_command.hpp"
 #include "scene/nearest_key.hpp"
 #ifdef FLOTSAM_HAVE_RECORD
 #include "info_command.hpp"
@@ -63,6 +64,8 @@ int main(int argc, char** argv) {
   CLI::App* run = add_run_subcommand(app, run_options);
   BenchOptions bench_options;
   CLI::App* bench = add_bench_subcommand(app, bench_options);
+  ValidateOptions validate_options;
+  CLI::App* validate = add_validate_subcommand(app, validate_options);
 #ifdef FLOTSAM_HAVE_RECORD
   InfoOptions info_options;
   CLI::App* info = add_info_subcommand(app, info_options);
@@ -87,6 +90,7 @@ int main(int argc, char** argv) {
       return run_case(run_options, std::cerr, isatty(fileno(stderr)) != 0, interrupt.stop_check());
     }
     if (bench->parsed()) return bench_command(bench_options, std::cout, std::cerr);
+    if (validate->parsed()) return validate_command(validate_options, std::cout, std::cerr);
 #ifdef FLOTSAM_HAVE_RECORD
     if (info->parsed()) return info_command(info_options, std::cout, std::cerr);
 #endif

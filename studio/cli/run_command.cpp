@@ -24,6 +24,7 @@
 #include "bodies_csv.hpp"
 #include "gauges_csv.hpp"
 #include "moorings_csv.hpp"
+#include "outline_csv.hpp"
 #include "probes_csv.hpp"
 #include "frame_writer_csv.hpp"
 #include "progress.hpp"
@@ -326,6 +327,12 @@ int run_case(const RunOptions& options, std::ostream& log, bool log_is_tty, cons
       frames->add(std::make_unique<MooringsCsvWriter>(out_dir, model.moorings.size(), resume));
     if (!model.gauges.empty()) frames->add(std::make_unique<GaugesCsvWriter>(out_dir, model, resume));
     if (!model.probes.empty()) frames->add(std::make_unique<ProbesCsvWriter>(out_dir, model, resume));
+    // outline_<body>.csv for each body that asks for it
+    for (const BodySpec& b : scene.bodies) {
+      if (!b.outline_pressure) continue;
+      for (std::size_t k = 0; k < model.bodies.size(); ++k)
+        if (model.bodies[k].name == b.name) frames->add(std::make_unique<OutlineCsvWriter>(out_dir, model, k, resume));
+    }
     for (const std::string& w : model.warnings) log << "flotsam run: warning: " << w << '\n';
 #ifdef FLOTSAM_HAVE_RECORD
     auto h5 = std::make_unique<Hdf5FrameWriter>(out_dir / "run.h5", model, case_text, save_case(scene),

@@ -7,7 +7,7 @@
 namespace flotsam::studio {
 
 void line_plot(const char* title, std::span<const double> times, std::span<const PlotSeries> series,
-               ImVec2 size, double marker_time) {
+               ImVec2 size, double marker_time, const char* x_name, const char* x_unit) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
   const ImVec2 p1(p0.x + size.x, p0.y + size.y);
@@ -52,10 +52,10 @@ void line_plot(const char* title, std::span<const double> times, std::span<const
   }
   if (std::isfinite(marker_time) && marker_time >= t0 && marker_time <= t1)
     dl->AddLine(ImVec2(px(marker_time), y0), ImVec2(px(marker_time), y1), IM_COL32(255, 255, 255, 160));
-  char buf[64];
+  char buf[96];
   std::snprintf(buf, sizeof buf, "%.4g", hi);
   dl->AddText(ImVec2(x0, p0.y + 2 + line_h), IM_COL32(160, 160, 160, 255), buf);
-  std::snprintf(buf, sizeof buf, "%.4g   t = %.3g .. %.3g s", lo, t0, t1);
+  std::snprintf(buf, sizeof buf, "%.4g   %s = %.3g .. %.3g %s", lo, x_name, t0, t1, x_unit);
   dl->AddText(ImVec2(x0, y1 + 2), IM_COL32(160, 160, 160, 255), buf);
 }
 

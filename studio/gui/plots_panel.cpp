@@ -1,6 +1,7 @@
 // The plots panel: the selected body's (or paddle's) position, velocity,
 // fluid and mooring force, or the wave gauges' or probes' records, live or
-// replayed, with the time on screen marked.
+// replayed, with the time on screen marked; live, also the pressure along
+// the body's outline against arc length now (measure/body_outline.hpp).
 #include <algorithm>
 #include <cmath>
 #include <iterator>
@@ -26,6 +27,9 @@ void StudioApp::plots_panel() {
   constexpr ImU32 kX = IM_COL32(255, 140, 90, 255), kY = IM_COL32(90, 200, 255, 255);
   std::vector<PlotSeries> pos{{"x", kX, {}}, {"y", kY, {}}}, vel{{"vx", kX, {}}, {"vy", kY, {}}},
       force{{"fx", kX, {}}, {"fy", kY, {}}}, mooring{{"fx", kX, {}}, {"fy", kY, {}}}, sites[2];
+  // The selected body's outline now: pressure against arc length (live)
+  std::vector<double> outline_s;
+  std::vector<PlotSeries> outline{{"p", IM_COL32(140, 230, 120, 255), {}}};
   const auto add = [&](const BodyFrame& f) {
     pos[0].values.push_back(f.x);
     pos[1].values.push_back(f.y);
@@ -62,6 +66,11 @@ void StudioApp::plots_panel() {
     marker = replay_->snapshot.time;
   } else if (mode_ == Mode::live && frame_) {
     for (const BodyFrame& f : frame_->snapshot.bodies) names.push_back(f.name);
+    if (b < frame_->outlines.size())
+      for (const OutlineSample& o : frame_->outlines[b]) {
+        outline_s.push_back(o.s);
+        outline[0].values.push_back(o.pressure);
+      }
     for (const session::SeriesPoint& p : history_.points) {
       if (b >= p.bodies.size()) continue;
       times.push_back(p.time);
@@ -119,7 +128,8 @@ void StudioApp::plots_panel() {
   for (const MooringSpec& m : editor_.scene().moorings) moored = moored || (b < names.size() && m.body == names[b]);
   for (const double v : mooring[0].values) moored = moored || v != 0.0;
   for (const double v : mooring[1].values) moored = moored || v != 0.0;
-  const int n = moored ? 4 : 3;
+  const bool has_outline = outline_s.size() >= 2;
+  const int n = (moored ? 4 : 3) + (has_outline ? 1 : 0);
   const ImVec2 size(std::max(60.0f, (avail - static_cast<float>(n - 1) * gap) / static_cast<float>(n)), h);
   line_plot("position (m)", times, pos, size, marker);
   ImGui::SameLine();
@@ -129,6 +139,10 @@ void StudioApp::plots_panel() {
   if (moored) {
     ImGui::SameLine();
     line_plot("mooring force (N/m)", times, mooring, size, marker);
+  }
+  if (has_outline) {
+    ImGui::SameLine();
+    line_plot("pressure along the outline (Pa)", outline_s, outline, size, NAN, "s", "m");
   }
   ImGui::End();
 }

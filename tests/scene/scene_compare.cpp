@@ -91,6 +91,7 @@ std::vector<std::string> scene_differences(const Scene& a, const Scene& b) {
     d.field(n + ".dofs", x.dofs, y.dofs);
     d.field(n + ".centre_of_mass", x.centre_of_mass, y.centre_of_mass);
     d.field(n + ".moment_of_inertia", x.moment_of_inertia, y.moment_of_inertia);
+    d.field(n + ".outline_pressure", x.outline_pressure, y.outline_pressure);
   });
 
   d.list("moorings", a.moorings, b.moorings, [&](const std::string& n, const MooringSpec& x, const MooringSpec& y) {

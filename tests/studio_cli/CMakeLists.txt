@@ -13,10 +13,16 @@ flotsam_add_test(test_studio_probes
 
 # The flotsam binary end to end (needs the sim and the case loader)
 flotsam_add_test(test_studio_cli
-  SOURCES test_cli.cpp test_cli_bench.cpp test_cli_bench_3d.cpp
+  SOURCES test_cli.cpp test_cli_bench.cpp test_cli_bench_3d.cpp test_cli_outline.cpp test_cli_validate.cpp
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_studio_cli PRIVATE FLOTSAM_EXE="$<TARGET_FILE:flotsam>")
 add_dependencies(test_studio_cli flotsam)
+
+# flotsam validate on its CI set (docs/validation.md "flotsam validate"): exit
+# 0 when every criterion passes, 3 when one fails. The report (report.md,
+# report.json, a PNG per comparison) goes to build/ci/validate/.
+add_test(NAME flotsam_validate COMMAND flotsam validate -o ${PROJECT_BINARY_DIR}/validate)
+set_tests_properties(flotsam_validate PROPERTIES LABELS validation ENVIRONMENT "OMP_NUM_THREADS=1")
 
 # run.h5, flotsam info and flotsam render end to end (record and render built)
 if(FLOTSAM_BUILD_RECORD AND FLOTSAM_BUILD_RENDER)
