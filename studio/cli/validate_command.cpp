@@ -36,6 +36,16 @@ std::string figure(double v) {
 
 std::string with_unit(double v, const std::string& unit) { return std::isnan(v) ? "-" : figure(v) + unit; }
 
+// A markdown table cell: '|' escaped
+std::string cell(const std::string& text) {
+  std::string out;
+  for (const char ch : text) {
+    if (ch == '|') out += '\\';
+    out += ch;
+  }
+  return out;
+}
+
 std::string verdict(const Criterion& c) { return !c.asserted() ? "reported" : c.pass() ? "pass" : "FAIL"; }
 
 // Each comparison as CSV (curve,x,y) and, with the renderer built, as PNG
@@ -87,9 +97,9 @@ void write_report(const fs::path& dir, const std::vector<std::pair<const Validat
   md << "# flotsam validate\n\n" << (pass ? "Every criterion passed." : "**A criterion failed.**") << "\n\n"
      << "| case | criterion | measured | tolerance | pass |\n|---|---|---|---|---|\n";
   for (const auto& [vc, r] : results) {
-    if (!r.error.empty()) md << "| " << vc->name << " | could not run: " << r.error << " | - | - | FAIL |\n";
+    if (!r.error.empty()) md << "| " << vc->name << " | could not run: " << cell(r.error) << " | - | - | FAIL |\n";
     for (const Criterion& c : r.criteria)
-      md << "| " << vc->name << " | " << c.name << " | " << with_unit(c.measured, c.unit) << " | "
+      md << "| " << vc->name << " | " << cell(c.name) << " | " << with_unit(c.measured, c.unit) << " | "
          << with_unit(c.tolerance, c.unit) << " | " << verdict(c) << " |\n";
   }
   nlohmann::json js = {{"pass", pass}, {"cases", nlohmann::json::array()}};

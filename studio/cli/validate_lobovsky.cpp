@@ -70,8 +70,13 @@ CaseResult validate_lobovsky_sensor1(const ValidationCase& vc, const ValidationC
   const double g = std::abs(m.gravity[1]), rho = m.rest_density;
   const double H = scene.water.at(0).max[1] - scene.water.at(0).min[1];
   const double t_of_T = 1.0 / std::sqrt(g / H);
+  // Every millisecond, summed as tests/validation/validation_support.cpp's
+  // sample_times does, so that the run stops where lobovsky_test.cpp's does:
+  // stopped at k x 0.001 s instead (times that differ in the last bits) the
+  // plateau's mean came out +8.4% against the experiment's, not +1.3%, the
+  // flow after the impact being that sensitive (docs/validation.md)
   std::vector<double> times;
-  for (int k = 1; k * 0.001 <= kLevelsTo * t_of_T + 0.0005; ++k) times.push_back(k * 0.001);
+  for (double t = 0.001; t <= kLevelsTo * t_of_T + 0.0005 + 1e-9; t += 0.001) times.push_back(t);
   Series sensor;
   std::vector<Series> level(4);
   const InterpolationOptions interpolation{m.kernel, m.smoothing_length, m.particle_mass};

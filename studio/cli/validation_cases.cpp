@@ -16,7 +16,8 @@ const std::vector<ValidationCase>& validation_cases() {
   static const std::vector<ValidationCase> cases = {
       {"hydrostatic", "cases/hydrostatic.toml", {},
        "time-mean pressure on the centre line over the last 0.5 s of 4 s (measure/hydrostatic_error.hpp)",
-       "closed form: the Tait fluid at rest, p = rho g (H - y) to first order", true, validate_hydrostatic},
+       "closed form: the Tait fluid at rest under gravity, dp/dy = -rho(p) g, its surface at the level the water "
+       "stands (its volume over the width)", true, validate_hydrostatic},
       {"dam-break-front", "cases/dam-break.toml", {"fluid.spacing=0.02", "case.end_time=0.7"},
        "surge front Z = x/L against T = t sqrt(2g/L) up to T = 3 (measure/surge_front.hpp, front_error.hpp)",
        "Martin & Moyce 1952 (n^2 = 2, a = 1.125 in), clock +0.175 T as Lethe; Koshizuka & Oka 1996 "
