@@ -28,6 +28,7 @@ add_library(flotsam_cli STATIC
   cli/interrupt.cpp
   cli/gauges_csv.cpp
   cli/probes_csv.cpp
+  cli/outline_csv.cpp
   cli/run_restart.cpp
   cli/video.cpp
   cli/bench_command.cpp
@@ -37,7 +38,12 @@ add_library(flotsam_cli STATIC
   cli/sweep_plan.cpp
   cli/sweep_command.cpp
   cli/rao_command.cpp
-  cli/bench_yardstick.cpp)
+  cli/bench_yardstick.cpp
+  cli/validation_cases.cpp
+  cli/validate_hydrostatic.cpp
+  cli/validate_dam_break.cpp
+  cli/validate_lobovsky.cpp
+  cli/validate_command.cpp)
 target_include_directories(flotsam_cli PUBLIC
   ${PROJECT_SOURCE_DIR}/core ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_compile_definitions(flotsam_cli PUBLIC FLOTSAM_VERSION="${PROJECT_VERSION}")
@@ -47,6 +53,9 @@ set_source_files_properties(cli/bench_command.cpp PROPERTIES COMPILE_DEFINITIONS
 # flotsam rao draws its plots with scripts/plot_csv.py from the source tree
 set_source_files_properties(cli/rao_command.cpp PROPERTIES COMPILE_DEFINITIONS
   FLOTSAM_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+# flotsam validate runs the source tree's cases against its reference data unless told (--source, --refdata)
+set_source_files_properties(cli/validate_command.cpp PROPERTIES COMPILE_DEFINITIONS
+  FLOTSAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(flotsam_cli
   PUBLIC flotsam_cli_output flotsam_core CLI11::CLI11 OpenMP::OpenMP_CXX
   PRIVATE flotsam_warnings)

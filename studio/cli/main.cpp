@@ -16,6 +16,7 @@
 #include "run_command.hpp"
 #include "rao_command.hpp"
 #include "sweep_command.hpp"
+#include "validate_command.hpp"
 #include "scene/nearest_key.hpp"
 #ifdef FLOTSAM_HAVE_RECORD
 #include "info_command.hpp"
@@ -69,6 +70,8 @@ int main(int argc, char** argv) {
   CLI::App* sweep = add_sweep_subcommand(app, sweep_options);
   RaoOptions rao_options;
   CLI::App* rao = add_rao_subcommand(app, rao_options);
+  ValidateOptions validate_options;
+  CLI::App* validate = add_validate_subcommand(app, validate_options);
 #ifdef FLOTSAM_HAVE_RECORD
   InfoOptions info_options;
   CLI::App* info = add_info_subcommand(app, info_options);
@@ -98,6 +101,7 @@ int main(int argc, char** argv) {
       return sweep_command(sweep_options, std::cerr, isatty(fileno(stderr)) != 0, interrupt.stop_check());
     }
     if (rao->parsed()) return rao_command(rao_options, std::cerr);
+    if (validate->parsed()) return validate_command(validate_options, std::cout, std::cerr);
 #ifdef FLOTSAM_HAVE_RECORD
     if (info->parsed()) return info_command(info_options, std::cout, std::cerr);
 #endif
