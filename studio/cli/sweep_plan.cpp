@@ -2,6 +2,8 @@
 #include "sweep_plan.hpp"
 
 #include <charconv>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <limits>
 #include <system_error>
@@ -51,9 +53,12 @@ std::vector<std::string> range_values(const std::string& argument, const std::st
   if (n == 1 && a != b) fail("one value from a range needs a == b (or give the single value)");
   std::vector<std::string> values;
   for (int i = 0; i < n; ++i) {
-    // End points exact; interior points a + i (b - a) / (n - 1)
+    // End points exact; interior points a + i (b - a) / (n - 1), rounded to 12
+    // significant digits so that 1.2:2.4:7 reads 1.6, not 1.5999999999999999
     const double v = i == n - 1 ? b : a + (b - a) * static_cast<double>(i) / static_cast<double>(n - 1);
-    values.push_back(format_sweep_number(v));
+    char rounded[32];
+    std::snprintf(rounded, sizeof rounded, "%.12g", v);
+    values.push_back(format_sweep_number(std::strtod(rounded, nullptr)));
   }
   return values;
 }

@@ -10,7 +10,8 @@ TEST(SweepPlan, RangeHasBothEndsAndEvenSteps) {
   EXPECT_EQ(a.key, "paddle.0.period");
   const std::vector<std::string> expected = {"1.2", "1.4", "1.6", "1.8", "2", "2.2", "2.4"};
   ASSERT_EQ(a.values.size(), expected.size());
-  for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_DOUBLE_EQ(std::stod(a.values[i]), std::stod(expected[i])) << i;
+  // Read as the user wrote them, not 1.5999999999999999
+  EXPECT_EQ(a.values, expected);
   EXPECT_EQ(a.values.front(), "1.2");
   EXPECT_EQ(a.values.back(), "2.4");
 }
