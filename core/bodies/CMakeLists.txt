@@ -18,6 +18,7 @@ add_library(flotsam_bodies STATIC
   round_layers.cpp
   body_motion.cpp
   body_motion_3d.cpp
+  power_take_off.cpp
   paddle_motion_3d.cpp
   prescribed_motion.cpp
   orientation_3d.cpp

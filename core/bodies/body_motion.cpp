@@ -13,11 +13,19 @@ void acceleration(const BodyModel& m, const BodyState& b, const BodyConstants& k
   a = {0.0, 0.0};
   alpha = 0.0;
   if (m.motion != MotionType::free) return;
+  // The PTO's load on its dof (power_take_off.hpp), added last: bodies without one keep their bits
+  const int pto = m.pto ? m.pto->dof : -1;
   for (int d = 0; d < 2; ++d) {
     if (!m.dofs[d]) continue;
-    a[d] = (b.fluid_force[d] + b.mooring_force[d] + b.contact_force[d]) / m.mass + k.gravity[d];
+    double f = b.fluid_force[d] + b.mooring_force[d] + b.contact_force[d];
+    if (d == pto) f += b.pto_force;
+    a[d] = f / m.mass + k.gravity[d];
   }
-  if (m.dofs[2]) alpha = (b.fluid_torque + b.mooring_torque + b.contact_torque) / m.inertia;
+  if (m.dofs[2]) {
+    double t = b.fluid_torque + b.mooring_torque + b.contact_torque;
+    if (pto == 2) t += b.pto_force;
+    alpha = t / m.inertia;
+  }
 }
 
 // Paddles and prescribed laws: the body is where its law puts it at t.

@@ -20,11 +20,15 @@ Vec3d plain(const Vector3d& v) { return {v[0], v[1], v[2]}; }
 Quaterniond quaternion(const std::array<double, 4>& q) { return Quaterniond(q[0], q[1], q[2], q[3]); }
 std::array<double, 4> plain(const Quaterniond& q) { return {q.w(), q.x(), q.y(), q.z()}; }
 
-// Whole-body loads (gravity apart): fluid + moorings + contact.
-RigidLoads3D loads(const BodyState3D& b) {
+// Whole-body loads (gravity apart): fluid + moorings + contact, and the
+// PTO's load on its dof (power_take_off.hpp; bodies without one keep their bits).
+RigidLoads3D loads(const BodyModel& m, const BodyState& s) {
+  const BodyState3D& b = s.three_d;
   RigidLoads3D l;
   l.force = eigen(b.fluid_force) + eigen(b.mooring_force) + eigen(b.contact_force);
   l.torque = eigen(b.fluid_torque) + eigen(b.mooring_torque) + eigen(b.contact_torque);
+  if (m.pto && m.pto->dof < 3) l.force[m.pto->dof] += s.pto_force;
+  else if (m.pto) l.torque[m.pto->dof - 3] += s.pto_force;
   return l;
 }
 
@@ -166,7 +170,7 @@ void body_predictor_3d(const std::vector<BodyModel>& models, const BodyConstants
     RigidState3D state = rigid_state(b), start;
     // To n + 1/2: constant motion, or rigid_predictor_3d with the loads at n
     if (models[i].motion == MotionType::prescribed) move_at_constant_velocity(rigid_start_state(b), 0.5 * dt, state);
-    else rigid_predictor_3d(models[i].three_d.rigid, loads(b), g, dt, state, start);
+    else rigid_predictor_3d(models[i].three_d.rigid, loads(models[i], bodies[i]), g, dt, state, start);
     set_rigid_state(state, b);
   }
 }
@@ -182,7 +186,7 @@ void body_corrector_3d(const std::vector<BodyModel>& models, const BodyConstants
     RigidState3D state = rigid_state(b);
     // From n to n + 1: constant motion, or rigid_corrector_3d with the loads at n + 1/2
     if (models[i].motion == MotionType::prescribed) move_at_constant_velocity(start, dt, state);
-    else rigid_corrector_3d(models[i].three_d.rigid, loads(b), g, dt, start, state);
+    else rigid_corrector_3d(models[i].three_d.rigid, loads(models[i], bodies[i]), g, dt, start, state);
     set_rigid_state(state, b);
   }
 }
@@ -197,7 +201,7 @@ void body_explicit_step_3d(const std::vector<BodyModel>& models, const BodyConst
     if (follow_paddle_law_3d(models[i], paddles, time + dt, b)) continue;
     RigidState3D state = rigid_state(b);
     if (models[i].motion == MotionType::prescribed) move_at_constant_velocity(rigid_start_state(b), dt, state);
-    else rigid_explicit_step_3d(models[i].three_d.rigid, loads(b), g, dt, state);
+    else rigid_explicit_step_3d(models[i].three_d.rigid, loads(models[i], bodies[i]), g, dt, state);
     set_rigid_state(state, b);
   }
 }
@@ -231,7 +235,7 @@ RigidAcceleration3D body_acceleration_3d(const BodyModel& m, const BodyConstants
     a.angular_velocity = eigen(s.three_d.angular_velocity);
     return a;
   }
-  return rigid_acceleration(m.three_d.rigid, rigid_state(s.three_d), loads(s.three_d), eigen(k.gravity_3d));
+  return rigid_acceleration(m.three_d.rigid, rigid_state(s.three_d), loads(m, s), eigen(k.gravity_3d));
 }
 
 }  // namespace flotsam

@@ -12,6 +12,7 @@
 #include "bodies/body_shape.hpp"
 #include "bodies/body_shape_3d.hpp"
 #include "bodies/mooring_line.hpp"
+#include "bodies/power_take_off_law.hpp"
 #include "bodies/rigid_motion_3d.hpp"
 #include "bodies/prescribed_motion.hpp"
 #include "scene/scene.hpp"
@@ -67,6 +68,7 @@ struct BodyModel {
   std::uint32_t first_id = 0;       // its particles have ids [first_id, first_id + offsets.size())
   std::vector<Vec2d> offsets;       // [count] particle positions from the centre of mass, body frame, m (2D)
   BodyModel3D three_d;              // 3D runs: shape, mechanics, particles (`mass` is then in kg)
+  std::optional<PtoModel> pto;      // its [[pto]] (free bodies; none: no PTO term anywhere)
 };
 
 // A mooring line (design.md [[mooring]]; its law: bodies/mooring_line.hpp):
@@ -112,6 +114,12 @@ struct BodyState {
   Vec2d start_position{0.0, 0.0}, start_velocity{0.0, 0.0};
   double start_angle = 0.0, start_angular_velocity = 0.0;
   BodyState3D three_d;              // 3D runs
+  // Its PTO (BodyModel::pto; 0 without one), 2D and 3D: the load on the PTO's
+  // dof at the last evaluation (N or N m; 2D per metre of width), the work it
+  // absorbed since t = 0 and inside its window (J; 2D J/m).
+  double pto_force = 0.0;
+  double pto_energy = 0.0;
+  double pto_window_energy = 0.0;
 };
 
 }  // namespace flotsam

@@ -24,7 +24,7 @@ inline constexpr std::size_t kStateFields = 16;           // particles rates bod
 inline constexpr std::size_t kParticleArraysFields = 11;  // dimension (from the scene) x y z vx vy vz density pressure kind id
 inline constexpr std::size_t kIntegratorMemoryFields = 7; // x y z vx vy vz density
 inline constexpr std::size_t kFluidRatesFields = 22;      // ax ay az density_rate txx txy tyy txz tyz tzz shift_x shift_y shift_z max_acceleration max_viscous_rate | pressure_term volume fluid_weight blocks sps_over_density density_gradient pair_copies
-inline constexpr std::size_t kBodyStateFields = 15;       // every one (21 doubles in body_values, three_d)
+inline constexpr std::size_t kBodyStateFields = 18;       // every one (21 doubles in body_values, three_d, 3 in body_pto_values)
 inline constexpr std::size_t kBodyState3DFields = 14;     // every one (44 doubles in body_values_3d)
 inline constexpr std::size_t kPaddleDriveFields = 12;     // every one (12 doubles)
 
@@ -90,6 +90,17 @@ auto body_values(B& b) {
       &b.mooring_force[1], &b.mooring_torque,   &b.contact_force[0], &b.contact_force[1], &b.contact_torque,
       &b.start_position[0], &b.start_position[1], &b.start_velocity[0], &b.start_velocity[1], &b.start_angle,
       &b.start_angular_velocity};
+}
+
+// A body's PTO values (bodies/power_take_off.hpp) as doubles, in the order of
+// kBodyPtoValueNames: in their own dataset "bodies_pto", written only for runs
+// with PTOs (a checkpoint without them is laid out as before PTOs existed).
+inline constexpr std::size_t kBodyPtoValues = 3;
+inline constexpr std::string_view kBodyPtoValueNames = "pto_force,pto_energy,pto_window_energy";
+template <class B>  // BodyState or const BodyState
+auto body_pto_values(B& b) {
+  using P = decltype(&b.pto_force);
+  return std::array<P, kBodyPtoValues>{&b.pto_force, &b.pto_energy, &b.pto_window_energy};
 }
 
 // A 3D body's state (BodyState::three_d) as doubles, in the order of

@@ -63,7 +63,7 @@ int newest_slot(hid_t file) {
 }  // namespace
 
 void create_checkpoint_slots(hid_t file, std::size_t particles, std::size_t bodies, std::size_t paddles,
-                             int dimension) {
+                             int dimension, bool ptos) {
   const Handle root = h5::group_create(file, "checkpoint");
   h5::write_attr(root.get(), "particles", static_cast<long long>(particles));
   h5::write_attr(root.get(), "bodies", static_cast<long long>(bodies));
@@ -102,6 +102,11 @@ void create_checkpoint_slots(hid_t file, std::size_t particles, std::size_t bodi
       create_fixed(s, "bodies_3d", H5T_NATIVE_DOUBLE, bodies * kBodyValues3d);
       const Handle b3 = h5::dataset_open(s, "bodies_3d");
       h5::write_attr(b3.get(), "columns", kBodyValueNames3d);
+    }
+    if (ptos) {
+      create_fixed(s, "bodies_pto", H5T_NATIVE_DOUBLE, bodies * kBodyPtoValues);
+      const Handle bp = h5::dataset_open(s, "bodies_pto");
+      h5::write_attr(bp.get(), "columns", kBodyPtoValueNames);
     }
     create_fixed(s, "paddles", H5T_NATIVE_DOUBLE, paddles * kPaddleValues);
     const Handle d = h5::dataset_open(s, "paddles");
@@ -155,6 +160,12 @@ void write_checkpoint(hid_t file, const State& state, std::size_t frames, const 
     for (const BodyState& b : state.bodies)
       for (const double* v : body_values_3d(b)) bodies_3d.push_back(*v);
     h5::write_prefix(s, "bodies_3d", H5T_NATIVE_DOUBLE, bodies_3d.data(), bodies_3d.size());
+  }
+  if (h5::exists(s, "bodies_pto")) {  // a run with PTOs
+    std::vector<double> pto;
+    for (const BodyState& b : state.bodies)
+      for (const double* v : body_pto_values(b)) pto.push_back(*v);
+    h5::write_prefix(s, "bodies_pto", H5T_NATIVE_DOUBLE, pto.data(), pto.size());
   }
   if (h5::exists(s, "paddles")) {  // (a run continued in a file of an older flotsam has no slot for them)
     std::vector<double> paddles;
@@ -247,6 +258,17 @@ std::optional<Checkpoint> read_checkpoint(hid_t file) {
     for (std::size_t b = 0; b < body_count; ++b) {
       std::size_t j = b * kBodyValues3d;
       for (double* v : body_values_3d(st.bodies[b])) *v = bodies_3d[j++];
+    }
+  }
+  // The bodies' PTO values (a run with PTOs; without them they stay 0)
+  if (h5::exists(s, "bodies_pto")) {
+    if (fixed_rows(s, "bodies_pto", sizeof(double), file_size) != body_rows / kBodyValues * kBodyPtoValues)
+      throw RecordError("the checkpoint's bodies_pto does not hold " + std::to_string(body_count) + " bodies (damaged file)");
+    std::vector<double> pto(body_count * kBodyPtoValues);
+    h5::read_prefix(s, "bodies_pto", H5T_NATIVE_DOUBLE, pto.data(), pto.size());
+    for (std::size_t b = 0; b < body_count; ++b) {
+      std::size_t j = b * kBodyPtoValues;
+      for (double* v : body_pto_values(st.bodies[b])) *v = pto[j++];
     }
   }
   // Paddle drives (none in the files of an older flotsam: restore keeps the compiled ones)

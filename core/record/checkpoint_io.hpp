@@ -18,9 +18,10 @@ namespace flotsam::record {
 
 // Create /checkpoint/a and /checkpoint/b for `particles` particles, `bodies`
 // bodies (paddles included) and the drives of `paddles` paddles; a 3D run
-// (dimension 3) also gets the 3D arrays (checkpoint.hpp).
+// (dimension 3) also gets the 3D arrays (checkpoint.hpp), a run with PTOs
+// (`ptos`) the bodies' PTO values "bodies_pto".
 void create_checkpoint_slots(hid_t file, std::size_t particles, std::size_t bodies, std::size_t paddles,
-                             int dimension = 2);
+                             int dimension = 2, bool ptos = false);
 
 // Does the file have checkpoint slots (a file of an older flotsam has none)?
 bool has_checkpoint_slots(hid_t file);

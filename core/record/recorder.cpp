@@ -194,7 +194,7 @@ Recorder::Recorder(const std::filesystem::path& path, const RunInfo& info)
     // (the paddles among the outlines; 3D bodies have none: make_run_info counts them in info.paddles)
     const auto outlined = static_cast<std::size_t>(std::count_if(
         info.body_geometry.begin(), info.body_geometry.end(), [](const BodyGeometry& g) { return g.paddle; }));
-    create_checkpoint_slots(f, m.particles, m.bodies, std::max(info.paddles, outlined), m.dimension);
+    create_checkpoint_slots(f, m.particles, m.bodies, std::max(info.paddles, outlined), m.dimension, info.ptos);
 
     // From here on only appends: readers may open the file while it grows
     m.flush();

@@ -31,6 +31,7 @@ RunInfo make_run_info(const Model& model, const Snapshot& first, std::string cas
   info.domain_max = model.domain_max;
   info.end_time = model.end_time;
   info.output_interval = model.output_interval;
+  info.ptos = model.ptos;
 
   // The vertical (y in 2D, z in 3D) and the coordinates of the first snapshot
   const bool three_d = model.dimension == 3;

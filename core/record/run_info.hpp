@@ -83,6 +83,8 @@ struct RunInfo {
   // takes the larger of this and the paddles among the outlines). A RunReader
   // leaves it 0: the checkpoint's own "paddles" attribute counts them there.
   std::size_t paddles = 0;
+  // Some body has a PTO (Model::ptos): the checkpoint slots get "bodies_pto".
+  bool ptos = false;
 };
 
 // The run information of a compiled model and its first snapshot (t = 0).

@@ -27,6 +27,7 @@ constexpr std::string_view axis_names[] = {"x", "y", "z"};
 constexpr unsigned axis_dimensions[] = {in_both, in_both, in_3d};
 constexpr std::string_view dof_names[] = {"x", "y", "rotation"};
 constexpr std::string_view dof_3d_names[] = {"x", "y", "z", "roll", "pitch", "yaw"};
+constexpr std::string_view pto_dof_names[] = {"x", "y", "rotation"};  // PtoDof order
 constexpr std::string_view probe_mount_names[] = {"water", "wall"};
 constexpr std::string_view reference_names[] = {"dam_break_front", "hydrostatic_pressure", "floating_equilibrium",
                                                 "taylor_green_decay", "dam_break_3d"};
@@ -291,6 +292,34 @@ std::span<const Param<MooringSpec>> mooring_parameters() {
       param<&M::damping>({.key = "damping", .unit = "N s/m (2D: N s/m/m)",
                           .description = "damping: the whole line's in 3D, per metre of width in 2D",
                           .range = non_negative()}),
+  };
+  return params;
+}
+
+// [[pto]]
+std::span<const Param<PtoSpec>> pto_parameters() {
+  using T = PtoSpec;
+  static constexpr Param<T> params[] = {
+      param<&T::body>({.key = "body", .description = "name of the free body the PTO acts on", .required = true}),
+      param<&T::dof>({.key = "dof", .description = "the degree of freedom it acts on (one of the body's dofs)",
+                      .choices = pto_dof_names, .required = true, .dimensions = in_2d,
+                      .dimension_hint = "a 3D PTO takes x, y, z, roll, pitch or yaw"}),
+      param<&T::dof_3d>({.key = "dof", .description = "the degree of freedom it acts on (one of the body's dofs)",
+                         .choices = dof_3d_names, .required = true, .dimensions = in_3d,
+                         .dimension_hint = "a 2D PTO takes x, y or rotation"}),
+      param<&T::damping>({.key = "damping", .unit = "N s/m or N m s/rad (2D: per metre)",
+                          .description = "linear damping c: F = -c v", .range = non_negative(), .required = true}),
+      param<&T::stiffness>({.key = "stiffness", .unit = "N/m or N m/rad (2D: per metre)",
+                            .description = "spring k about the starting position: F = -k (q - q0)",
+                            .range = non_negative()}),
+      param<&T::friction>({.key = "friction", .unit = "N or N m (2D: per metre)",
+                           .description = "Coulomb friction f_c: F = -f_c tanh(v / friction_velocity)",
+                           .range = non_negative()}),
+      param<&T::friction_velocity>({.key = "friction_velocity", .unit = "m/s or rad/s",
+                                    .description = "speed over which the friction's sign is smoothed",
+                                    .range = positive()}),
+      param<&T::window>({.key = "window", .unit = "s",
+                         .description = "[t0, t1] of the mean power and energy (default: the second half of the run)"}),
   };
   return params;
 }

@@ -246,6 +246,7 @@ std::span<const Param<WaterBlock>> water_parameters();
 std::span<const Param<InitialFlow>> initial_flow_parameters();
 std::span<const Param<BodySpec>> body_parameters();
 std::span<const Param<MooringSpec>> mooring_parameters();
+std::span<const Param<PtoSpec>> pto_parameters();
 std::span<const Param<PaddleSpec>> paddle_parameters();
 std::span<const Param<DampingZoneSpec>> damping_zone_parameters();
 std::span<const Param<BeachSpec>> beach_parameters();
@@ -281,6 +282,7 @@ void for_each_table(Scene& s, Visitor&& visit) {
   visit(TableInfo{"probe", "pressure probes"}, s.probes, probe_parameters());
   visit(TableInfo{"reference", "what the case's error is measured against"}, s.reference, reference_parameters());
   visit(TableInfo{"view", "the camera of the run's pictures (3D)"}, s.view, view_parameters());
+  visit(TableInfo{"pto", "power take-offs on bodies' degrees of freedom"}, s.ptos, pto_parameters());
 }
 
 // The same tables with the struct types erased: for key look-ups and lists.

@@ -36,6 +36,8 @@ enum class InitialFlowType { none, taylor_green, progressive_wave };
 enum class ShapeType { wedge, cylinder, box, polygon, sphere, mesh };  // polygon 2D only; sphere, mesh 3D only
 enum class MotionType { free, prescribed, fixed };
 enum class PaddleType { piston, flap };
+enum class PtoDof { x, y, rotation };                   // a 2D PTO's degree of freedom (as body dofs)
+enum class PtoDof3D { x, y, z, roll, pitch, yaw };     // a 3D PTO's (as 3D body dofs)
 enum class SeaSpectrum { regular, jonswap, pierson_moskowitz };
 enum class PrescribedType { constant, sinusoid, table };
 enum class TableQuantity { position, velocity };
@@ -181,6 +183,23 @@ struct MooringSpec {
   std::string source_location;
 };
 
+// [[pto]]: a power take-off on one degree of freedom of a free body,
+// relative to the fixed frame (bodies/power_take_off.hpp):
+//   F = -c v - k (q - q0) - f_c tanh(v / v_f)
+// on the coordinate q (position along x, y, z or the angle about an axis)
+// and its rate v; the absorbed power is P = -F v. 2D: per metre of width.
+struct PtoSpec {
+  std::string body;
+  PtoDof dof = PtoDof::y;             // 2D: x, y or rotation
+  PtoDof3D dof_3d = PtoDof3D::z;      // 3D: x, y, z, roll, pitch or yaw (case key dof)
+  double damping = 0.0;               // c: N s/m or N m s/rad (2D: per metre of width)
+  double stiffness = 0.0;             // k: N/m or N m/rad (2D: per metre of width)
+  double friction = 0.0;              // f_c: Coulomb force, N or N m (2D: per metre of width)
+  double friction_velocity = 1.0e-3;  // v_f: the speed (m/s or rad/s) over which the friction's sign is smoothed
+  std::optional<Vec2d> window;        // [t0, t1] of summary.json's mean_power and energy, s (unset: second half of the run)
+  std::string source_location;
+};
+
 // [[paddle]]
 // [[paddle]] waves = { ... }: an irregular sea or a focused wave group
 // (waves/wave_components.hpp) instead of regular waves. `spectrum` regular:
@@ -283,6 +302,7 @@ struct Scene {
   InitialFlow initial_flow;
   std::vector<BodySpec> bodies;
   std::vector<MooringSpec> moorings;
+  std::vector<PtoSpec> ptos;
   std::vector<PaddleSpec> paddles;
   std::vector<DampingZoneSpec> damping_zones;
   std::optional<BeachSpec> beach;

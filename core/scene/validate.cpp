@@ -311,6 +311,40 @@ struct Checker {
     }
   }
 
+  // A PTO acts on a free body's free degree of freedom, one PTO per body;
+  // its window [t0, t1] has t0 < t1 (bodies/power_take_off.hpp).
+  void ptos() const {
+    const std::vector<std::string_view> names = body_names();
+    std::vector<std::string_view> taken;
+    for (std::size_t i = 0; i < s.ptos.size(); ++i) {
+      const PtoSpec& p = s.ptos[i];
+      const std::string path = element_path("pto", i, "");
+      const auto it = std::find_if(s.bodies.begin(), s.bodies.end(), [&](const BodySpec& b) { return b.name == p.body; });
+      if (it == s.bodies.end()) {
+        fail(path + ".body", "no body named '" + p.body + "'" +
+                                 (names.empty() ? "; the case has no [[body]]" : suggestion(p.body, names)));
+      }
+      if (it->motion != MotionType::free) {
+        fail(path + ".body", "body '" + p.body + "' is not free (motion = \"free\"): a PTO acts on a body the water moves");
+      }
+      if (std::find(taken.begin(), taken.end(), p.body) != taken.end()) {
+        fail(path + ".body", "body '" + p.body + "' already has a [[pto]]: one PTO per body");
+      }
+      taken.push_back(p.body);
+      static constexpr std::array<std::string_view, 3> names_2d{"x", "y", "rotation"};
+      static constexpr std::array<std::string_view, 6> names_3d{"x", "y", "z", "roll", "pitch", "yaw"};
+      const bool free = dim == 3 ? it->dofs_3d[static_cast<std::size_t>(p.dof_3d)] : it->dofs[static_cast<std::size_t>(p.dof)];
+      if (!free) {
+        const std::string_view dof = dim == 3 ? names_3d[static_cast<std::size_t>(p.dof_3d)] : names_2d[static_cast<std::size_t>(p.dof)];
+        fail(path + ".dof", "dof \"" + std::string(dof) + "\" is not free on body '" + p.body +
+                                "': add it to the body's dofs or choose one of its free dofs");
+      }
+      if (p.window && !((*p.window)[0] >= 0.0 && (*p.window)[0] < (*p.window)[1])) {
+        fail(path + ".window", "window " + fmt(*p.window) + " must be [t0, t1] with 0 <= t0 < t1 (s)");
+      }
+    }
+  }
+
   // A paddle makes regular waves (wave_height and period) or the sea of its
   // waves table: a random sea (hs) or a focused group (amplitude, focus_x,
   // focus_time), never both.
@@ -535,6 +569,7 @@ void validate_scene(const Scene& scene, const LoadContext& ctx) {
   check.tank_and_water();
   check.bodies();
   check.moorings();
+  check.ptos();
   check.waves();
   check.measurements();
   check.reference();

@@ -6,6 +6,7 @@ add_library(flotsam_sim STATIC
   compile.cpp
   compile_bodies.cpp
   compile_bodies_3d.cpp
+  compile_ptos.cpp
   compile_waves.cpp
   step.cpp
   divergence.cpp

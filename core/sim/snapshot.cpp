@@ -3,6 +3,7 @@
 
 #include "bodies/body_motion.hpp"
 #include "bodies/orientation_3d.hpp"
+#include "bodies/power_take_off.hpp"
 #include "sim/simulation.hpp"
 #include "sph/tait_eos.hpp"
 
@@ -95,6 +96,20 @@ Snapshot make_snapshot(const Model& model, const State& s) {
     snap.bodies.push_back({model.bodies[b].name, st.position[0], st.position[1], st.angle, st.velocity[0],
                            st.velocity[1], st.angular_velocity, st.fluid_force[0], st.fluid_force[1],
                            st.fluid_torque, st.mooring_force[0], st.mooring_force[1]});
+  }
+  // PTOs: load and power with the bodies where they are now, the window's energy so far.
+  for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+    if (!model.bodies[b].pto) continue;
+    const PtoModel& pto = *model.bodies[b].pto;
+    const PtoReading r = pto_reading(pto, s.bodies[b], p.dimension);
+    BodyFrame& f = snap.bodies[b];
+    f.has_pto = true;
+    f.pto_force = r.force;
+    f.pto_power = r.power;
+    f.pto_energy = s.bodies[b].pto_window_energy;
+    f.pto_mean_power = pto_mean_power(pto, s.bodies[b], s.time);
+    f.pto_window_from = pto.window_from;
+    f.pto_window_to = pto.window_to;
   }
   // Mooring lines: tension and extension with the bodies where they are now.
   for (const MooringModel& line : model.moorings) {

@@ -29,6 +29,14 @@ struct BodyFrame {
   double fz = 0;                          // N
   double tx = 0, ty = 0, tz = 0;          // the fluid's torque about the centre of mass, world frame, N m
   double mooring_fz = 0;                  // N
+  // Its power take-off (bodies/power_take_off.hpp), both dimensions; all 0
+  // for a body without one. Per metre of width in 2D (N/m or N, W/m, J/m).
+  bool has_pto = false;
+  double pto_force = 0;                   // F on the PTO's dof now, N or N m
+  double pto_power = 0;                   // P = -F v now, W
+  double pto_energy = 0;                  // absorbed inside the window so far, J
+  double pto_mean_power = 0;              // that energy over the window's part run so far, W
+  double pto_window_from = 0, pto_window_to = 0;  // the window [t0, t1], s
 };
 
 // One mooring line at the snapshot time (moorings.csv), its body where the

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <span>
 
+#include "bodies/power_take_off.hpp"
 #include "sim/simulation.hpp"
 #include "sph/adami_2012_boundary_pressure.hpp"
 #include "sph/lind_2012_shifting.hpp"
@@ -92,9 +93,11 @@ void fluid_forces(const Model& m, State& s, double time) {
   compute_fluid_forces(m.fluid, s.particles, s.grid, s.rates);
 }
 
-// Stage body_motion, first half: fluid, mooring and contact loads on the bodies.
+// Stage body_motion, first half: fluid, mooring and contact loads on the
+// bodies, and the PTOs' (a case with none skips them).
 void body_loads(const Model& m, State& s) {
   gather_body_loads(m.bodies, m.moorings, m.body_constants, s.particles, s.rates, s.grid, m.body_contact, s.bodies);
+  if (m.ptos) gather_pto_loads(m.bodies, m.dimension, s.bodies);
 }
 
 // Stage damping: v *= exp(-strength s^2 dt) in each zone, s = 0 at x[0] to 1 at x[1].
@@ -226,6 +229,8 @@ StepResult FLOTSAM_STEP(const Model& m, State& s, double stop_time) {
       place_body_particles(m.bodies, s.bodies, s.particles);
     }
   }
+  // The work the PTOs took out over the step (their load as the integrator used it)
+  if (bodies && m.ptos) add_pto_work(m.bodies, m.dimension, s.time, dt, s.bodies);
   if (!kOptionalStages) {
     // compiled out (benchmark build)
   } else if (m.shifting == ShiftingModel::fickian) {

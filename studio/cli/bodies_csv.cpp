@@ -6,8 +6,9 @@
 
 namespace flotsam::cli {
 
-BodiesCsvWriter::BodiesCsvWriter(const std::filesystem::path& out_dir, const ResumePoint* resume, int dimension)
-    : path_(out_dir / "bodies.csv"), dimension_(dimension) {
+BodiesCsvWriter::BodiesCsvWriter(const std::filesystem::path& out_dir, const ResumePoint* resume, int dimension,
+                                 bool pto_columns)
+    : path_(out_dir / "bodies.csv"), dimension_(dimension), pto_columns_(pto_columns) {
   out_.precision(9);
   if (resume) {
     keep_first_lines(path_, 1 + resume->frames * resume->first.bodies.size());
@@ -20,10 +21,11 @@ BodiesCsvWriter::BodiesCsvWriter(const std::filesystem::path& out_dir, const Res
   if (!out_) throw std::runtime_error("cannot write " + path_.string());
   if (dimension_ == 3) {
     out_ << "time,body,x,y,z,qw,qx,qy,qz,roll,pitch,yaw,vx,vy,vz,wx,wy,wz,fx,fy,fz,tx,ty,tz,"
-            "mooring_fx,mooring_fy,mooring_fz\n";
+            "mooring_fx,mooring_fy,mooring_fz";
   } else {
-    out_ << "time,body,x,y,angle,vx,vy,omega,fx,fy,torque,mooring_fx,mooring_fy\n";
+    out_ << "time,body,x,y,angle,vx,vy,omega,fx,fy,torque,mooring_fx,mooring_fy";
   }
+  out_ << (pto_columns_ ? ",pto_force,pto_power\n" : "\n");
   out_.flush();
 }
 
@@ -34,12 +36,13 @@ void BodiesCsvWriter::write(const Snapshot& frame) {
       for (double v : {b.x, b.y, b.z, b.qw, b.qx, b.qy, b.qz, b.roll, b.pitch, b.yaw, b.vx, b.vy, b.vz, b.wx, b.wy,
                        b.wz, b.fx, b.fy, b.fz, b.tx, b.ty, b.tz, b.mooring_fx, b.mooring_fy, b.mooring_fz})
         out_ << ',' << v;
-      out_ << '\n';
-      continue;
+    } else {
+      out_ << frame.time << ',' << b.name << ',' << b.x << ',' << b.y << ',' << b.angle << ',' << b.vx << ','
+           << b.vy << ',' << b.omega << ',' << b.fx << ',' << b.fy << ',' << b.torque << ',' << b.mooring_fx << ','
+           << b.mooring_fy;
     }
-    out_ << frame.time << ',' << b.name << ',' << b.x << ',' << b.y << ',' << b.angle << ',' << b.vx << ','
-         << b.vy << ',' << b.omega << ',' << b.fx << ',' << b.fy << ',' << b.torque << ',' << b.mooring_fx << ','
-         << b.mooring_fy << '\n';
+    if (pto_columns_) out_ << ',' << b.pto_force << ',' << b.pto_power;  // 0, 0 for a body without a PTO
+    out_ << '\n';
   }
   out_.flush();
   if (!out_) throw std::runtime_error("cannot write " + path_.string());

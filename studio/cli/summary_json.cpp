@@ -41,11 +41,16 @@ nlohmann::ordered_json summary_to_json(const RunSummary& s) {
           {"position", {finite_or_zero(b.x), finite_or_zero(b.y), finite_or_zero(b.z)}},
           {"orientation", {finite_or_zero(b.roll), finite_or_zero(b.pitch), finite_or_zero(b.yaw)}},
           {"velocity", {finite_or_zero(b.vx), finite_or_zero(b.vy), finite_or_zero(b.vz)}}};
-      continue;
+    } else {
+      j["bodies"][b.name] = {{"position", {finite_or_zero(b.x), finite_or_zero(b.y)}},
+                             {"angle", finite_or_zero(b.angle)},
+                             {"velocity", {finite_or_zero(b.vx), finite_or_zero(b.vy)}}};
     }
-    j["bodies"][b.name] = {{"position", {finite_or_zero(b.x), finite_or_zero(b.y)}},
-                           {"angle", finite_or_zero(b.angle)},
-                           {"velocity", {finite_or_zero(b.vx), finite_or_zero(b.vy)}}};
+    // A body with a PTO: its mean power and energy over the window (so far), and the window
+    if (!b.has_pto) continue;
+    j["bodies"][b.name]["mean_power"] = finite_or_zero(b.pto_mean_power);
+    j["bodies"][b.name]["energy"] = finite_or_zero(b.pto_energy);
+    j["bodies"][b.name]["pto_window"] = {finite_or_zero(b.pto_window_from), finite_or_zero(b.pto_window_to)};
   }
   // Extras, after the contract
   if (s.status == RunStatus::diverged || s.status == RunStatus::interrupted) j["reason"] = s.reason;

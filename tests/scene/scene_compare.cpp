@@ -102,6 +102,17 @@ std::vector<std::string> scene_differences(const Scene& a, const Scene& b) {
     d.field(n + ".damping", x.damping, y.damping);
   });
 
+  d.list("ptos", a.ptos, b.ptos, [&](const std::string& n, const PtoSpec& x, const PtoSpec& y) {
+    d.field(n + ".body", x.body, y.body);
+    d.field(n + ".dof", x.dof, y.dof);
+    d.field(n + ".dof_3d", x.dof_3d, y.dof_3d);
+    d.field(n + ".damping", x.damping, y.damping);
+    d.field(n + ".stiffness", x.stiffness, y.stiffness);
+    d.field(n + ".friction", x.friction, y.friction);
+    d.field(n + ".friction_velocity", x.friction_velocity, y.friction_velocity);
+    d.field(n + ".window", x.window, y.window);
+  });
+
   d.list("paddles", a.paddles, b.paddles, [&](const std::string& n, const PaddleSpec& x, const PaddleSpec& y) {
     d.field(n + ".type", x.type, y.type);
     d.field(n + ".x", x.x, y.x);

@@ -128,6 +128,15 @@ diameter = 0.004
 
 [reference]
 kind = "hydrostatic_pressure"
+
+[[pto]]
+body = "box"
+dof = "rotation"
+damping = 12.5
+stiffness = 40.0
+friction = 1.5
+friction_velocity = 0.002
+window = [0.5, 1.5]
 )";
 
 // The example of design.md's "Case files" section, verbatim.

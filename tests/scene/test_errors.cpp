@@ -567,5 +567,74 @@ TEST(SceneErrors, MissingFile) {
   }
 }
 
+// [[pto]]: a buoy free in heave (lines 8-13), its PTO from line 14.
+std::string pto_case(const std::string& pto_lines, const std::string& motion = "free") {
+  return body_case("buoy", R"(shape = { type = "cylinder", diameter = 0.2 }
+position = [1.0, 0.5]
+density = 500.0
+dofs = ["y"]
+motion = ")" + motion + "\"\n[[pto]]\n" + pto_lines);
+}
+
+TEST(SceneErrors, PtoNamesAnExistingBody) {
+  const CaseError e = load_error(pto_case("body = \"boy\"\ndof = \"y\"\ndamping = 10.0\n"));
+  expect_at(e, 16, 8, "pto[0].body");
+  EXPECT_EQ(e.message, "no body named 'boy'; did you mean 'buoy'?");
+}
+
+TEST(SceneErrors, PtoDofMustBeFreeOnItsBody) {
+  const CaseError e = load_error(pto_case("body = \"buoy\"\ndof = \"x\"\ndamping = 10.0\n"));
+  expect_at(e, 17, 7, "pto[0].dof");
+  EXPECT_EQ(e.message, "dof \"x\" is not free on body 'buoy': add it to the body's dofs or choose one of its free dofs");
+}
+
+TEST(SceneErrors, PtoOnlyOnAFreeBody) {
+  const CaseError e = load_error(pto_case("body = \"buoy\"\ndof = \"y\"\ndamping = 10.0\n", "fixed"));
+  expect_at(e, 16, 8, "pto[0].body");
+  EXPECT_TRUE(contains(e.message, "body 'buoy' is not free")) << e.what();
+}
+
+TEST(SceneErrors, PtoDampingIsANonNegativeNumberAndRequired) {
+  {
+    const CaseError e = load_error(pto_case("body = \"buoy\"\ndof = \"y\"\ndamping = -5.0\n"));
+    expect_at(e, 18, 11, "pto[0].damping");
+    EXPECT_TRUE(contains(e.message, ">= 0")) << e.what();
+  }
+  {
+    const CaseError e = load_error(pto_case("body = \"buoy\"\ndof = \"y\"\ndamping = \"strong\"\n"));
+    expect_at(e, 18, 11, "pto[0].damping");
+    EXPECT_TRUE(contains(e.message, "number")) << e.what();
+  }
+  {
+    const CaseError e = load_error(pto_case("body = \"buoy\"\ndof = \"y\"\n"));
+    EXPECT_EQ(e.key, "pto[0].damping") << e.what();
+    EXPECT_TRUE(contains(e.message, "missing required key 'damping'")) << e.what();
+  }
+  {
+    const CaseError e = load_error(pto_case("body = \"buoy\"\ndof = \"y\"\ndamping = 1.0\nfriction = -1.0\n"));
+    expect_at(e, 19, 12, "pto[0].friction");
+  }
+}
+
+TEST(SceneErrors, PtoDofNamesOfTheCasesDimension) {
+  // "z" and "pitch" are 3D dofs; a 2D PTO takes x, y or rotation
+  const CaseError e = load_error(pto_case("body = \"buoy\"\ndof = \"pitch\"\ndamping = 10.0\n"));
+  expect_at(e, 17, 7, "pto[0].dof");
+  EXPECT_TRUE(contains(e.message, "rotation")) << e.what();
+}
+
+TEST(SceneErrors, PtoWindowRunsForward) {
+  const CaseError e = load_error(pto_case("body = \"buoy\"\ndof = \"y\"\ndamping = 10.0\nwindow = [2.0, 1.0]\n"));
+  expect_at(e, 19, 10, "pto[0].window");
+  EXPECT_EQ(e.message, "window [2, 1] must be [t0, t1] with 0 <= t0 < t1 (s)");
+}
+
+TEST(SceneErrors, OnePtoPerBody) {
+  const CaseError e = load_error(
+      pto_case("body = \"buoy\"\ndof = \"y\"\ndamping = 10.0\n[[pto]]\nbody = \"buoy\"\ndof = \"y\"\ndamping = 1.0\n"));
+  expect_at(e, 20, 8, "pto[1].body");
+  EXPECT_EQ(e.message, "body 'buoy' already has a [[pto]]: one PTO per body");
+}
+
 }  // namespace
 }  // namespace flotsam

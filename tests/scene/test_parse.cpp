@@ -16,6 +16,14 @@ namespace {
 TEST(SceneParse, EveryKeyReachesItsField) {
   const Scene s = load_case_string(test::every_key_case, "every.toml");
   EXPECT_EQ(s.case_settings.name, "every-key");
+  ASSERT_EQ(s.ptos.size(), 1u);
+  EXPECT_EQ(s.ptos[0].body, "box");
+  EXPECT_EQ(s.ptos[0].dof, PtoDof::rotation);
+  EXPECT_EQ(s.ptos[0].damping, 12.5);
+  EXPECT_EQ(s.ptos[0].stiffness, 40.0);
+  EXPECT_EQ(s.ptos[0].friction, 1.5);
+  EXPECT_EQ(s.ptos[0].friction_velocity, 0.002);
+  EXPECT_EQ(s.ptos[0].window, (Vec2d{0.5, 1.5}));
   EXPECT_EQ(s.case_settings.end_time, 2.5);
   EXPECT_EQ(s.case_settings.output_interval, 0.05);
 

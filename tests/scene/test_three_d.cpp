@@ -190,6 +190,26 @@ TEST(Scene3D, CaseDimensionDisagreeingWithTankSize) {
   EXPECT_TRUE(contains(e.message, "case.dimension = 3")) << e.what();
 }
 
+TEST(Scene3D, PtoTakesA3DDof) {
+  const std::string text = std::string(three_d_case) + "\n[[pto]]\nbody = \"ball\"\ndof = \"pitch\"\ndamping = 3.0\nstiffness = 20.0\n";
+  const Scene s = load_case_string(text, "three_d.toml");
+  ASSERT_EQ(s.ptos.size(), 1u);
+  EXPECT_EQ(s.ptos[0].body, "ball");
+  EXPECT_EQ(s.ptos[0].dof_3d, PtoDof3D::pitch);
+  EXPECT_EQ(s.ptos[0].damping, 3.0);
+  EXPECT_EQ(s.ptos[0].stiffness, 20.0);
+  // "rotation" is a 2D dof; "roll" is not free on the ball
+  const std::string from = "dof = \"pitch\"";
+  for (const auto& [dof, expect] : {std::pair{"dof = \"rotation\"", "\"roll\", \"pitch\", \"yaw\""},
+                                    std::pair{"dof = \"roll\"", "dof \"roll\" is not free on body 'ball'"}}) {
+    std::string bad = text;
+    bad.replace(bad.find(from), from.size(), dof);
+    const CaseError e = test::load_error(bad);
+    EXPECT_EQ(e.key, "pto[0].dof") << e.what();
+    EXPECT_TRUE(contains(e.message, expect)) << e.what();
+  }
+}
+
 TEST(Scene3D, RoundTripIsExact) {
   const Scene s = load_case_string(three_d_case, "three_d.toml");
   const std::string saved = save_case(s);
@@ -197,6 +217,12 @@ TEST(Scene3D, RoundTripIsExact) {
   EXPECT_TRUE(test::same_scene(s, back)) << saved;
   EXPECT_EQ(save_case(back), saved);  // saving is stable
   EXPECT_EQ(back.dimension(), 3);
+  {
+    const Scene p = load_case_string(std::string(three_d_case) + "\n[[pto]]\nbody = \"ball\"\ndof = \"pitch\"\ndamping = 3.0\n", "p.toml");
+    const Scene q = load_case_string(save_case(p), "saved.toml");
+    EXPECT_TRUE(test::same_scene(p, q));
+    EXPECT_EQ(q.ptos.at(0).dof_3d, PtoDof3D::pitch);
+  }
   EXPECT_TRUE(contains(saved, "z up, 3D")) << saved;
   EXPECT_TRUE(contains(saved, "size = [2.0, 1.0, 1.5]")) << saved;
   EXPECT_TRUE(contains(saved, "dofs = [\"x\", \"z\", \"pitch\"]")) << saved;
