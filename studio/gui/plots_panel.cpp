@@ -1,8 +1,9 @@
 // The plots panel: the selected body's (or paddle's) position, velocity,
-// fluid and mooring force, or the wave gauges' or probes' records, live or
-// replayed, with the time on screen marked.
+// fluid and mooring force and its PTO's absorbed power, or the wave gauges'
+// or probes' records, live or replayed, with the time on screen marked.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iterator>
 
 #include "imgui.h"
@@ -26,6 +27,9 @@ void StudioApp::plots_panel() {
   constexpr ImU32 kX = IM_COL32(255, 140, 90, 255), kY = IM_COL32(90, 200, 255, 255);
   std::vector<PlotSeries> pos{{"x", kX, {}}, {"y", kY, {}}}, vel{{"vx", kX, {}}, {"vy", kY, {}}},
       force{{"fx", kX, {}}, {"fy", kY, {}}}, mooring{{"fx", kX, {}}, {"fy", kY, {}}}, sites[2];
+  std::vector<PlotSeries> pto{{"P", IM_COL32(140, 230, 120, 255), {}}};
+  bool has_pto = false;
+  double mean_power = 0.0;  // the PTO's mean over its window so far (the last point's)
   const auto add = [&](const BodyFrame& f) {
     pos[0].values.push_back(f.x);
     pos[1].values.push_back(f.y);
@@ -35,6 +39,9 @@ void StudioApp::plots_panel() {
     force[1].values.push_back(f.fy);
     mooring[0].values.push_back(f.mooring_fx);
     mooring[1].values.push_back(f.mooring_fy);
+    pto[0].values.push_back(f.pto_power);
+    has_pto = has_pto || f.has_pto;
+    mean_power = f.pto_mean_power;
   };
   static constexpr ImU32 kSiteColours[] = {IM_COL32(90, 200, 255, 255), IM_COL32(255, 140, 90, 255),
                                            IM_COL32(140, 230, 120, 255), IM_COL32(230, 120, 230, 255),
@@ -119,7 +126,7 @@ void StudioApp::plots_panel() {
   for (const MooringSpec& m : editor_.scene().moorings) moored = moored || (b < names.size() && m.body == names[b]);
   for (const double v : mooring[0].values) moored = moored || v != 0.0;
   for (const double v : mooring[1].values) moored = moored || v != 0.0;
-  const int n = moored ? 4 : 3;
+  const int n = 3 + (moored ? 1 : 0) + (has_pto ? 1 : 0);
   const ImVec2 size(std::max(60.0f, (avail - static_cast<float>(n - 1) * gap) / static_cast<float>(n)), h);
   line_plot("position (m)", times, pos, size, marker);
   ImGui::SameLine();
@@ -129,6 +136,14 @@ void StudioApp::plots_panel() {
   if (moored) {
     ImGui::SameLine();
     line_plot("mooring force (N/m)", times, mooring, size, marker);
+  }
+  if (has_pto) {
+    // The PTO's absorbed power -F v, its mean over the window in the title
+    const bool three_d = editor_.scene().dimension() == 3;
+    char title[96];
+    std::snprintf(title, sizeof title, three_d ? "PTO power (W), mean %.4g" : "PTO power (W/m), mean %.4g", mean_power);
+    ImGui::SameLine();
+    line_plot(title, times, pto, size, marker);
   }
   ImGui::End();
 }

@@ -89,6 +89,15 @@ TEST(SceneOverrides, SourceTextIsTheFileAsRead) {
   EXPECT_EQ(with_sets({"fluid.cfl=0.1"}).source_text, test::every_key_case);
 }
 
+// A [[pto]] by its index (it has no name).
+TEST(SceneOverrides, PtoByIndex) {
+  const Scene s = with_sets({"pto[0].damping=99", "pto.0.window=[1.0, 2.0]", "pto.0.dof=y"});
+  ASSERT_EQ(s.ptos.size(), 1u);
+  EXPECT_EQ(s.ptos[0].damping, 99.0);
+  EXPECT_EQ(s.ptos[0].window, (Vec2d{1.0, 2.0}));
+  EXPECT_EQ(s.ptos[0].dof, PtoDof::y);
+}
+
 // The error for one --set argument, which must name it.
 CaseError set_error(const std::string& set) {
   const CaseError e = test::load_error(test::every_key_case, {set});

@@ -87,9 +87,15 @@ TEST(SceneEditor, MovesRotatesAndDeletesTheSelection) {
   m.anchor = {1.1, 0.0};
   m.stiffness = 100.0;
   e.edit().moorings.push_back(m);
+  // and so does its PTO
+  PtoSpec pto;
+  pto.body = m.body;
+  pto.damping = 10.0;
+  e.edit().ptos.push_back(pto);
   EXPECT_TRUE(e.delete_selected());
   EXPECT_TRUE(e.scene().bodies.empty());
   EXPECT_TRUE(e.scene().moorings.empty());
+  EXPECT_TRUE(e.scene().ptos.empty());
   EXPECT_FALSE(e.selection());
   EXPECT_FALSE(e.move_selected({1.0, 0.0}));
   EXPECT_FALSE(e.delete_selected());

@@ -55,6 +55,46 @@ TEST(SummaryJson, BodiesByName) {
   EXPECT_DOUBLE_EQ(j["bodies"]["wedge"]["angle"].get<double>(), 0.0);
 }
 
+// A case with a PTO: bodies.csv gains pto_force,pto_power (0,0 for a body
+// without one); summary.json's body with the PTO gains mean_power, energy and
+// pto_window, the other body nothing.
+TEST(BodiesCsv, PtoColumnsAndSummaryKeys) {
+  const auto dir = std::filesystem::temp_directory_path() / "flotsam_bodies_csv_pto_test";
+  std::filesystem::create_directories(dir);
+  Snapshot s = frame_with_body(0.0);
+  BodyFrame f;
+  f.name = "float";
+  f.vy = 0.5;
+  f.has_pto = true;
+  f.pto_force = -250.0;
+  f.pto_power = 125.0;
+  f.pto_energy = 40.0;
+  f.pto_mean_power = 20.0;
+  f.pto_window_from = 1.0;
+  f.pto_window_to = 3.0;
+  s.bodies.push_back(f);
+  {
+    BodiesCsvWriter w(dir, nullptr, 2, true);
+    w.write(s);
+  }
+  std::ifstream in(dir / "bodies.csv");
+  std::string header, row0, row1;
+  std::getline(in, header);
+  std::getline(in, row0);
+  std::getline(in, row1);
+  EXPECT_EQ(header, "time,body,x,y,angle,vx,vy,omega,fx,fy,torque,mooring_fx,mooring_fy,pto_force,pto_power");
+  EXPECT_EQ(row0, "0,wedge,1.5,0.25,0,0,-1,0,0,120.5,0,0,0,0,0");
+  EXPECT_EQ(row1, "0,float,0,0,0,0,0.5,0,0,0,0,0,0,-250,125");
+  std::filesystem::remove_all(dir);
+  RunSummary r;
+  r.bodies = s.bodies;
+  const auto j = summary_to_json(r);
+  EXPECT_FALSE(j["bodies"]["wedge"].contains("mean_power"));
+  EXPECT_DOUBLE_EQ(j["bodies"]["float"]["mean_power"].get<double>(), 20.0);
+  EXPECT_DOUBLE_EQ(j["bodies"]["float"]["energy"].get<double>(), 40.0);
+  EXPECT_EQ(j["bodies"]["float"]["pto_window"], nlohmann::ordered_json::array({1.0, 3.0}));
+}
+
 // A 3D body: its bodies.csv row has the 3D columns, summary.json its 3D position, orientation and velocity.
 Snapshot frame_with_body_3d() {
   Snapshot s;
