@@ -250,27 +250,24 @@ std::optional<Checkpoint> read_checkpoint(hid_t file) {
     std::size_t j = b * kBodyValues;
     for (double* v : body_values(st.bodies[b])) *v = bodies[j++];
   }
-  if (st.particles.dimension == 3) {
-    if (!h5::exists(s, "bodies_3d") || fixed_rows(s, "bodies_3d", sizeof(double), file_size) != body_rows / kBodyValues * kBodyValues3d)
-      throw RecordError("the 3D checkpoint's bodies_3d does not hold " + std::to_string(body_count) + " bodies (damaged file)");
-    std::vector<double> bodies_3d(body_count * kBodyValues3d);
-    h5::read_prefix(s, "bodies_3d", H5T_NATIVE_DOUBLE, bodies_3d.data(), bodies_3d.size());
+  // A per-body dataset of `width` doubles a body, into the fields `values` gives
+  const auto read_body_columns = [&](const char* name, std::size_t width, const std::string& what, auto values) {
+    if (!h5::exists(s, name) || fixed_rows(s, name, sizeof(double), file_size) != body_rows / kBodyValues * width)
+      throw RecordError(what + " does not hold " + std::to_string(body_count) + " bodies (damaged file)");
+    std::vector<double> columns(body_count * width);
+    h5::read_prefix(s, name, H5T_NATIVE_DOUBLE, columns.data(), columns.size());
     for (std::size_t b = 0; b < body_count; ++b) {
-      std::size_t j = b * kBodyValues3d;
-      for (double* v : body_values_3d(st.bodies[b])) *v = bodies_3d[j++];
+      std::size_t j = b * width;
+      for (double* v : values(st.bodies[b])) *v = columns[j++];
     }
-  }
+  };
+  if (st.particles.dimension == 3)
+    read_body_columns("bodies_3d", kBodyValues3d, "the 3D checkpoint's bodies_3d",
+                      [](BodyState& b) { return body_values_3d(b); });
   // The bodies' PTO values (a run with PTOs; without them they stay 0)
-  if (h5::exists(s, "bodies_pto")) {
-    if (fixed_rows(s, "bodies_pto", sizeof(double), file_size) != body_rows / kBodyValues * kBodyPtoValues)
-      throw RecordError("the checkpoint's bodies_pto does not hold " + std::to_string(body_count) + " bodies (damaged file)");
-    std::vector<double> pto(body_count * kBodyPtoValues);
-    h5::read_prefix(s, "bodies_pto", H5T_NATIVE_DOUBLE, pto.data(), pto.size());
-    for (std::size_t b = 0; b < body_count; ++b) {
-      std::size_t j = b * kBodyPtoValues;
-      for (double* v : body_pto_values(st.bodies[b])) *v = pto[j++];
-    }
-  }
+  if (h5::exists(s, "bodies_pto"))
+    read_body_columns("bodies_pto", kBodyPtoValues, "the checkpoint's bodies_pto",
+                      [](BodyState& b) { return body_pto_values(b); });
   // Paddle drives (none in the files of an older flotsam: restore keeps the compiled ones)
   if (h5::has_attr(root.get(), "paddles")) {
     const long long paddles_attr = h5::read_attr_int(root.get(), "paddles");

@@ -34,8 +34,8 @@ TEST(Checkpoint, KnowsEveryFieldOfTheState) {
   EXPECT_EQ(field_count<FluidRates>(), kFluidRatesFields) << "FluidRates";
   EXPECT_EQ(field_count<BodyState>(), kBodyStateFields) << "BodyState";
   EXPECT_EQ(field_count<BodyState3D>(), kBodyState3DFields) << "BodyState3D";
-  EXPECT_EQ(sizeof(BodyState), (kBodyValues + kBodyValues3d) * sizeof(double))
-      << "BodyState holds doubles only, all in body_values and body_values_3d";
+  EXPECT_EQ(sizeof(BodyState), (kBodyValues + kBodyValues3d + kBodyPtoValues) * sizeof(double))
+      << "BodyState holds doubles only, all in body_values, body_values_3d and body_pto_values";
   EXPECT_EQ(sizeof(BodyState3D), kBodyValues3d * sizeof(double)) << "BodyState3D holds doubles only, all in body_values_3d";
   EXPECT_EQ(field_count<PaddleDrive>(), kPaddleDriveFields) << "PaddleDrive";
   EXPECT_EQ(sizeof(PaddleDrive), kPaddleValues * sizeof(double)) << "PaddleDrive holds doubles only, all in paddle_values";

@@ -63,7 +63,7 @@ TEST(CliPto, PointAbsorberAbsorbsWhatItsPowerIntegratesTo) {
   const auto r = run_flotsam("run " + cli_test::quoted(absorber) +
                                  " -o out --set case.end_time=0.3 --set case.output_interval=0.01"
                                  " --set body.float.velocity=[0.0,0.3] --set pto.0.window=[0.15,0.3]"
-                                 " --threads 2 --quiet --no-png",
+                                 " --threads 1 --quiet --no-png",
                              dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const Csv bodies = read_csv(dir / "out" / "bodies.csv");
@@ -77,15 +77,22 @@ TEST(CliPto, PointAbsorberAbsorbsWhatItsPowerIntegratesTo) {
   EXPECT_EQ(f["pto_window"], nlohmann::json::array({0.15, 0.3}));
   // The integral of pto_power over [0.15, 0.3] by trapezoids over the rows
   const std::size_t t_col = bodies.column("time"), p_col = bodies.column("pto_power"), v_col = bodies.column("vy"),
-                    f_col = bodies.column("pto_force");
+                    f_col = bodies.column("pto_force"), b_col = bodies.column("body");
+  // The float's rows (the paddle's, "paddle1", have no PTO: 0, 0)
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& row : bodies.rows) {
+    if (row[b_col] == "float") rows.push_back(row);
+    else EXPECT_EQ(row[p_col], "0");
+  }
+  ASSERT_EQ(rows.size(), 31u);  // t = 0, 0.01, ..., 0.3
   double integral = 0.0;
-  for (std::size_t i = 1; i < bodies.rows.size(); ++i) {
-    const double t0 = std::stod(bodies.rows[i - 1][t_col]), t1 = std::stod(bodies.rows[i][t_col]);
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const double t0 = std::stod(rows[i - 1][t_col]), t1 = std::stod(rows[i][t_col]);
     if (t0 < 0.15 - 1e-9) continue;
-    integral += 0.5 * (t1 - t0) * (std::stod(bodies.rows[i - 1][p_col]) + std::stod(bodies.rows[i][p_col]));
+    integral += 0.5 * (t1 - t0) * (std::stod(rows[i - 1][p_col]) + std::stod(rows[i][p_col]));
   }
   // Each row's power is -F v with F = -c v (damping only): c v^2
-  for (const auto& row : bodies.rows) {
+  for (const auto& row : rows) {
     const double v = std::stod(row[v_col]);
     EXPECT_NEAR(std::stod(row[f_col]), -1000.0 * v, 1e-6 * (1.0 + 1000.0 * std::abs(v)));
     EXPECT_NEAR(std::stod(row[p_col]), 1000.0 * v * v, 1e-6 * (1.0 + 1000.0 * v * v));
