@@ -63,7 +63,7 @@ int newest_slot(hid_t file) {
 }  // namespace
 
 void create_checkpoint_slots(hid_t file, std::size_t particles, std::size_t bodies, std::size_t paddles,
-                             int dimension) {
+                             int dimension, bool ptos) {
   const Handle root = h5::group_create(file, "checkpoint");
   h5::write_attr(root.get(), "particles", static_cast<long long>(particles));
   h5::write_attr(root.get(), "bodies", static_cast<long long>(bodies));
@@ -102,6 +102,11 @@ void create_checkpoint_slots(hid_t file, std::size_t particles, std::size_t bodi
       create_fixed(s, "bodies_3d", H5T_NATIVE_DOUBLE, bodies * kBodyValues3d);
       const Handle b3 = h5::dataset_open(s, "bodies_3d");
       h5::write_attr(b3.get(), "columns", kBodyValueNames3d);
+    }
+    if (ptos) {
+      create_fixed(s, "bodies_pto", H5T_NATIVE_DOUBLE, bodies * kBodyPtoValues);
+      const Handle bp = h5::dataset_open(s, "bodies_pto");
+      h5::write_attr(bp.get(), "columns", kBodyPtoValueNames);
     }
     create_fixed(s, "paddles", H5T_NATIVE_DOUBLE, paddles * kPaddleValues);
     const Handle d = h5::dataset_open(s, "paddles");
@@ -155,6 +160,12 @@ void write_checkpoint(hid_t file, const State& state, std::size_t frames, const 
     for (const BodyState& b : state.bodies)
       for (const double* v : body_values_3d(b)) bodies_3d.push_back(*v);
     h5::write_prefix(s, "bodies_3d", H5T_NATIVE_DOUBLE, bodies_3d.data(), bodies_3d.size());
+  }
+  if (h5::exists(s, "bodies_pto")) {  // a run with PTOs
+    std::vector<double> pto;
+    for (const BodyState& b : state.bodies)
+      for (const double* v : body_pto_values(b)) pto.push_back(*v);
+    h5::write_prefix(s, "bodies_pto", H5T_NATIVE_DOUBLE, pto.data(), pto.size());
   }
   if (h5::exists(s, "paddles")) {  // (a run continued in a file of an older flotsam has no slot for them)
     std::vector<double> paddles;
@@ -239,16 +250,24 @@ std::optional<Checkpoint> read_checkpoint(hid_t file) {
     std::size_t j = b * kBodyValues;
     for (double* v : body_values(st.bodies[b])) *v = bodies[j++];
   }
-  if (st.particles.dimension == 3) {
-    if (!h5::exists(s, "bodies_3d") || fixed_rows(s, "bodies_3d", sizeof(double), file_size) != body_rows / kBodyValues * kBodyValues3d)
-      throw RecordError("the 3D checkpoint's bodies_3d does not hold " + std::to_string(body_count) + " bodies (damaged file)");
-    std::vector<double> bodies_3d(body_count * kBodyValues3d);
-    h5::read_prefix(s, "bodies_3d", H5T_NATIVE_DOUBLE, bodies_3d.data(), bodies_3d.size());
+  // A per-body dataset of `width` doubles a body, into the fields `values` gives
+  const auto read_body_columns = [&](const char* name, std::size_t width, const std::string& what, auto values) {
+    if (!h5::exists(s, name) || fixed_rows(s, name, sizeof(double), file_size) != body_rows / kBodyValues * width)
+      throw RecordError(what + " does not hold " + std::to_string(body_count) + " bodies (damaged file)");
+    std::vector<double> columns(body_count * width);
+    h5::read_prefix(s, name, H5T_NATIVE_DOUBLE, columns.data(), columns.size());
     for (std::size_t b = 0; b < body_count; ++b) {
-      std::size_t j = b * kBodyValues3d;
-      for (double* v : body_values_3d(st.bodies[b])) *v = bodies_3d[j++];
+      std::size_t j = b * width;
+      for (double* v : values(st.bodies[b])) *v = columns[j++];
     }
-  }
+  };
+  if (st.particles.dimension == 3)
+    read_body_columns("bodies_3d", kBodyValues3d, "the 3D checkpoint's bodies_3d",
+                      [](BodyState& b) { return body_values_3d(b); });
+  // The bodies' PTO values (a run with PTOs; without them they stay 0)
+  if (h5::exists(s, "bodies_pto"))
+    read_body_columns("bodies_pto", kBodyPtoValues, "the checkpoint's bodies_pto",
+                      [](BodyState& b) { return body_pto_values(b); });
   // Paddle drives (none in the files of an older flotsam: restore keeps the compiled ones)
   if (h5::has_attr(root.get(), "paddles")) {
     const long long paddles_attr = h5::read_attr_int(root.get(), "paddles");
