@@ -30,6 +30,23 @@ inline std::string slurp(const std::filesystem::path& p) {
 }
 
 // Single-quoted for the shell (built with += : g++ 12 -Wrestrict misfires on "'" + s + "'")
+// A CSV file as rows of cells, split at every comma (for the tests' own
+// tables, which never quote a cell); a trailing comma keeps its empty cell
+inline std::vector<std::vector<std::string>> read_csv_rows(const std::filesystem::path& path) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
 inline std::string quoted(const std::filesystem::path& p) {
   std::string q = "'";
   q += p.string();

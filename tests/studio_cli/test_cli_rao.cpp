@@ -53,19 +53,6 @@ motion = "free"
 dofs = ["y"]
 )";
 
-std::vector<std::vector<std::string>> read_csv(const fs::path& path) {
-  std::vector<std::vector<std::string>> rows;
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string c;
-    while (std::getline(ss, c, ',')) cells.push_back(c);
-    rows.push_back(cells);
-  }
-  return rows;
-}
 
 // A sweep folder by hand: two runs over paddle.0.period, the float heaving at
 // amplitude `amp[i]` with a mean power `power[i]` in its summary
@@ -110,7 +97,7 @@ TEST(CliRao, AmplitudeOverHalfTheWaveHeight) {
   const Result r = flotsam("rao sw --body float --dof y", dir);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("run_009 left out"), std::string::npos) << r.err;
-  const auto rows = read_csv(sw / "rao.csv");
+  const auto rows = cli_test::read_csv_rows(sw / "rao.csv");
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[0], (std::vector<std::string>{"run", "period", "wave_height", "amplitude", "rao", "phase_deg",
                                                "window_from", "window_to", "mean_power", "energy_flux",
@@ -159,7 +146,7 @@ TEST(CliRao, SweepWithRaoOnATinyFlume) {
   EXPECT_FALSE(fs::exists(dir / "sw" / "sweep.csv"));
   r = flotsam("sweep flume.toml -o sw --set paddle.0.period=0.8,1.0 --jobs 2 --rao float:y", dir);
   ASSERT_EQ(r.code, 0) << r.err;
-  const auto rows = read_csv(dir / "sw" / "rao.csv");
+  const auto rows = cli_test::read_csv_rows(dir / "sw" / "rao.csv");
   ASSERT_EQ(rows.size(), 3u) << r.err;
   for (std::size_t i = 1; i < rows.size(); ++i) {
     // The float heaves in the waves: a response of the order of the wave, not zero, not wild

@@ -39,21 +39,6 @@ fs::path write_case(const fs::path& dir) {
   return dir / "tiny.toml";
 }
 
-// sweep.csv as rows of cells (no quoted cells in these tests)
-std::vector<std::vector<std::string>> read_table(const fs::path& path) {
-  std::vector<std::vector<std::string>> rows;
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) cells.push_back(cell);
-    if (!line.empty() && line.back() == ',') cells.emplace_back();
-    rows.push_back(cells);
-  }
-  return rows;
-}
 
 }  // namespace
 
@@ -65,7 +50,7 @@ TEST(CliSweep, RunsEveryCombinationIntoOneTable) {
       "--set case.output_interval=0.002 --jobs 2 --collect particles.fluid --collect bodies.none",
       dir);
   ASSERT_EQ(r.code, 0) << r.err;
-  const auto rows = read_table(dir / "sw" / "sweep.csv");
+  const auto rows = cli_test::read_csv_rows(dir / "sw" / "sweep.csv");
   ASSERT_EQ(rows.size(), 7u);
   EXPECT_EQ(rows[0], (std::vector<std::string>{"run", "tank.water_depth", "case.end_time", "status", "exit_code",
                                                "steps", "sim_time", "wall_s", "particles.fluid", "bodies.none"}));
@@ -130,7 +115,7 @@ TEST(CliSweep, RunThatDoesNotEndOkIsReported) {
   const Result r =
       flotsam("sweep tiny.toml -o sw --set case.end_time=0.5 --set fluid.sound_speed=20,0.3,20 --jobs 1", dir);
   EXPECT_EQ(r.code, 2) << r.err;
-  const auto rows = read_table(dir / "sw" / "sweep.csv");
+  const auto rows = cli_test::read_csv_rows(dir / "sw" / "sweep.csv");
   ASSERT_EQ(rows.size(), 4u) << r.err;
   EXPECT_EQ(rows[1][2], "ok");
   EXPECT_EQ(rows[2][2], "diverged");
