@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "measure/probe_pressure.hpp"
+#include "measure/signal_spread.hpp"
 #include "measure/wave_gauge.hpp"
 #include "validation_support.hpp"
 
@@ -26,17 +27,6 @@ double first_above(const std::vector<double>& T, const std::vector<double>& v, d
   for (std::size_t k = 0; k < T.size(); ++k)
     if (v[k] > level) return T[k];
   return std::nan("");
-}
-
-double mean_over(const std::vector<double>& T, const std::vector<double>& v, double from, double to) {
-  double sum = 0;
-  int n = 0;
-  for (std::size_t k = 0; k < T.size(); ++k)
-    if (T[k] >= from && T[k] <= to) {
-      sum += v[k];
-      ++n;
-    }
-  return n ? sum / n : std::nan("");
 }
 
 // v at T by linear interpolation in the ascending series (T0, v0).
@@ -90,8 +80,8 @@ LobovskyResult run_lobovsky(double spacing, const std::string& tag, const std::v
   const auto peak_ref = std::max_element(pr.begin(), pr.end());
   r.peak_ref = *peak_ref;
   r.peak_time_ref = Tr[static_cast<std::size_t>(peak_ref - pr.begin())];
-  r.plateau = mean_over(r.T, r.sensor, plateau_from, plateau_to);
-  r.plateau_ref = mean_over(Tr, pr, plateau_from, plateau_to);
+  r.plateau = signal_spread(r.T, r.sensor, plateau_from, plateau_to).mean;
+  r.plateau_ref = signal_spread(Tr, pr, plateau_from, plateau_to).mean;
   std::printf("Lobovsky dx %.4g: sensor 1 impact T = %.4f (experiment %.4f, %+.2f%%), plateau mean %.4f "
               "(experiment %.4f, %+.1f%%), peak %.3f at T = %.4f (experiment %.3f at %.4f)\n",
               spacing, r.impact, r.impact_ref, 100 * (r.impact - r.impact_ref) / r.impact_ref, r.plateau, r.plateau_ref,
