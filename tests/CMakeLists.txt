@@ -2,9 +2,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# flotsam_add_test(NAME SOURCES... LIBS ... [LABELS ...])
+# flotsam_add_test(NAME SOURCES... LIBS ... [LABELS ...] [PREFIX P]); PREFIX
+# goes before each test's name (the same sources built twice, differently).
 function(flotsam_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "PREFIX" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main flotsam_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/ headers
@@ -16,7 +17,7 @@ function(flotsam_add_test name)
   endif()
   # One OpenMP thread per test process: ctest runs tests side by side, and
   # tests that need more threads (determinism) set them explicitly.
-  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "OMP_NUM_THREADS=1" DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} TEST_PREFIX "${T_PREFIX}" PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "OMP_NUM_THREADS=1" DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(sph)

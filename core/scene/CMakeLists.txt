@@ -14,6 +14,7 @@ add_library(flotsam_scene STATIC
   read_scene.cpp
   read_value.cpp
   save_case.cpp
+  scene_numerics.cpp
   text_format.cpp
   validate.cpp
 )

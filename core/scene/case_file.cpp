@@ -11,6 +11,7 @@
 #include "scene/load_context.hpp"
 #include "scene/overrides.hpp"
 #include "scene/read_scene.hpp"
+#include "scene/scene_numerics.hpp"
 #include "scene/validate.hpp"
 
 namespace flotsam {
@@ -39,7 +40,22 @@ Scene load_case_string(std::string_view text, std::string_view source_name,
                     static_cast<int>(e.source().begin.column), "", std::string(e.description()));
   }
   apply_overrides(root, overrides, ctx);
-  Scene scene = read_scene(root, ctx);
+  // The numerical keys the case leaves out follow what the scene contains:
+  // its kind from the other tables, that kind's settings under its [fluid]
+  NumericsChoice numerics;
+  Scene scene = read_scene(root, ctx, [&numerics](Scene& s) {
+    numerics = classify_numerics(s);
+    set_numerical_defaults(s.fluid, s, numerics);
+  });
+  const toml::table* fluid = root["fluid"].as_table();
+  record_numerical_defaults(numerics, scene.fluid, scene, [fluid](std::string_view key) {
+    if (fluid == nullptr) return false;
+    const auto dot = key.find('.');
+    if (dot == std::string_view::npos) return fluid->contains(key);
+    const toml::table* inner = (*fluid)[key.substr(0, dot)].as_table();
+    return inner != nullptr && inner->contains(key.substr(dot + 1));
+  });
+  scene.numerics = std::move(numerics);
   validate_scene(scene, ctx);
   resolve_files(scene, name);
   scene.source_path = name;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "scene/case_dimension.hpp"
+#include "scene/case_file.hpp"
 #include "scene/parameters.hpp"
 #include "scene/read_params.hpp"
 #include "scene/read_value.hpp"
@@ -81,11 +82,12 @@ void read_array(const toml::node* node, const TableInfo& info, std::vector<T>& o
 
 }  // namespace
 
-Scene read_scene(const toml::table& root, LoadContext& ctx) {
+Scene read_scene(const toml::table& root, LoadContext& ctx, const std::function<void(Scene&)>& before_fluid) {
   check_tables(root, ctx);
   const CaseDimension dim = find_dimension(root, ctx);
   Scene scene = make_scene(dim.value);  // gravity down the last axis unless given
-  for_each_table(scene, [&](const TableInfo& info, auto& member, auto params) {
+  // Every table but [fluid], then [fluid] over what before_fluid put there
+  const auto read_table = [&](const TableInfo& info, auto& member, auto params) {
     using M = std::remove_cvref_t<decltype(member)>;
     const toml::node* node = root.get(info.name);
     if constexpr (is_vector<M>::value) {
@@ -96,6 +98,32 @@ Scene read_scene(const toml::table& root, LoadContext& ctx) {
     } else {
       read_single(node, info, member, params, ctx, dim);
     }
+  };
+  // Errors in file order, as when [fluid] was read in its place: [fluid] into
+  // a scratch copy over the plain defaults there; its error, if any, is the
+  // one to report when a later table fails too, and is dropped when the
+  // kind's defaults resolve it (nu written, the model left to a paddle)
+  std::optional<CaseError> fluid_error;
+  for_each_table(scene, [&](const TableInfo& info, auto& member, auto params) {
+    if (info.name == "fluid") {
+      auto scratch = member;
+      try {
+        read_table(info, scratch, params);
+      } catch (const CaseError& e) {
+        fluid_error = e;
+      }
+      return;
+    }
+    try {
+      read_table(info, member, params);
+    } catch (const CaseError&) {
+      if (fluid_error) throw *fluid_error;
+      throw;
+    }
+  });
+  if (before_fluid) before_fluid(scene);
+  for_each_table(scene, [&](const TableInfo& info, auto& member, auto params) {
+    if (info.name == "fluid") read_table(info, member, params);
   });
   return scene;
 }

@@ -8,6 +8,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace flotsam {
@@ -304,6 +305,14 @@ struct ViewSpec {
 };
 
 // The whole case.
+// The kind of scene the numerical defaults were chosen for, and the
+// [fluid] keys they set because the case left them out (scene_numerics.hpp).
+struct NumericsChoice {
+  std::string profile = "free_surface_flow";  // waves, periodic_flow, still_water, free_surface_flow
+  std::string reason;                          // what in the scene chose it, e.g. "paddle 'wavemaker'"
+  std::vector<std::pair<std::string, std::string>> applied;  // key, TOML value text
+};
+
 struct Scene {
   std::string source_path;  // file the scene was loaded from ("" if built in code)
   std::string source_text;  // the case text as loaded (recorded with the run)
@@ -322,6 +331,7 @@ struct Scene {
   std::vector<ProbeSpec> probes;
   std::optional<ReferenceSpec> reference;
   std::optional<ViewSpec> view;
+  NumericsChoice numerics;  // set by the loader: what the numerical defaults followed
 
   int dimension() const { return case_settings.dimension; }
 };

@@ -34,6 +34,7 @@
 #include "video.hpp"
 #include "view_option.hpp"
 #include "scene/case_file.hpp"
+#include "scene/scene_numerics.hpp"
 #include "sim/simulation.hpp"
 #include "summary_json.hpp"
 #ifdef FLOTSAM_HAVE_RECORD
@@ -339,6 +340,8 @@ int run_case(const RunOptions& given, std::ostream& log, bool log_is_tty, const 
       for (std::size_t k = 0; k < model.bodies.size(); ++k)
         if (model.bodies[k].name == b.name) frames->add(std::make_unique<OutlineCsvWriter>(out_dir, model, k, resume));
     }
+    // The numerical settings the case left out, and what in the scene chose them (issue 17)
+    if (!options.quiet) log << "flotsam run: " << numerics_line(scene.numerics) << '\n';
     for (const std::string& w : model.warnings) log << "flotsam run: warning: " << w << '\n';
 #ifdef FLOTSAM_HAVE_RECORD
     auto h5 = std::make_unique<Hdf5FrameWriter>(out_dir / "run.h5", model, case_text, save_case(scene),
@@ -383,6 +386,7 @@ int run_case(const RunOptions& given, std::ostream& log, bool log_is_tty, const 
   summary.setup_s = seconds_since(setup_start);
   for (const Stage s : model.stages) summary.stages.emplace_back(stage_name(s));
   summary.flotsam_version = FLOTSAM_VERSION;
+  summary.numerics = scene.numerics;
 
   std::optional<ProgressReporter> progress;
   if (!options.quiet) progress.emplace(log, log_is_tty);

@@ -61,6 +61,13 @@ nlohmann::ordered_json summary_to_json(const RunSummary& s) {
   j["output_s"] = finite_or_zero(s.output_s);
   j["stages"] = s.stages;
   j["flotsam_version"] = s.flotsam_version;
+  // The numerical defaults: the scene's kind, why, and each key they set (TOML strings as strings)
+  nlohmann::ordered_json applied = nlohmann::ordered_json::object();
+  for (const auto& [key, text] : s.numerics.applied) {
+    if (!text.empty() && text.front() == '"') applied[key] = text.substr(1, text.size() - 2);
+    else applied[key] = std::stod(text);
+  }
+  j["numerics"] = {{"profile", s.numerics.profile}, {"reason", s.numerics.reason}, {"applied", applied}};
   return j;
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "scene/scene.hpp"
 #include "sim/snapshot.hpp"
 
 #include <nlohmann/json.hpp>
@@ -42,6 +43,7 @@ struct RunSummary {
   double output_s = 0.0;             // wall time of the time loop spent writing frames (snapshot, writers, summary), s
   std::vector<std::string> stages;   // the step pipeline
   std::string flotsam_version;
+  NumericsChoice numerics;           // the kind of scene the numerical defaults followed, what they set
 };
 
 // The JSON object, keys in contract order.

@@ -1,4 +1,6 @@
 # flotsam_scene: case-file loading, validation, --set overrides, save round trip.
+find_package(tomlplusplus REQUIRED)  # test_numerics strips keys from the committed cases
+
 flotsam_add_test(scene_tests
   SOURCES
     scene_compare.cpp
@@ -10,4 +12,5 @@ flotsam_add_test(scene_tests
     test_nearest_key.cpp
     test_text_format.cpp
     test_three_d.cpp
-  LIBS flotsam_scene)
+    test_numerics.cpp
+  LIBS flotsam_scene tomlplusplus::tomlplusplus)

@@ -15,13 +15,17 @@
 namespace flotsam {
 namespace {
 
-// A minimal case differs from Scene{} only in what it sets.
+// A minimal case differs from Scene{} only in what it sets, and in the
+// numerical defaults of still water (scene_numerics.hpp: h 1.4 dx, alpha 0.03).
 TEST(SceneDefaults, MinimalCaseKeepsStructDefaults) {
   const Scene s = load_case_string(test::minimal_case, "min.toml");
   Scene expected;
   expected.fluid.spacing = 0.05;
   expected.tank.size = {2.0, 1.0};
   expected.tank.water_depth = 0.5;
+  expected.fluid.smoothing = 1.4;
+  expected.fluid.viscosity.alpha = 0.03;
+  EXPECT_EQ(s.numerics.profile, "still_water");
   EXPECT_TRUE(test::same_scene(s, expected));
   EXPECT_EQ(s.source_path, "min.toml");
   EXPECT_EQ(s.source_text, test::minimal_case);
@@ -30,9 +34,12 @@ TEST(SceneDefaults, MinimalCaseKeepsStructDefaults) {
   EXPECT_TRUE(s.bodies.empty());
 }
 
-// Spot checks of design.md's defaults, so a changed default is noticed.
+// Spot checks of design.md's defaults, so a changed default is noticed: a
+// dam break (a [[water]] block) keeps the table defaults (free_surface_flow).
 TEST(SceneDefaults, DesignDefaults) {
-  const Scene s = load_case_string(test::minimal_case, "min.toml");
+  const Scene s = load_case_string(std::string(test::minimal_case) + "[[water]]\nmin = [0.0, 0.0]\nmax = [0.4, 0.8]\n",
+                                   "min.toml");
+  EXPECT_EQ(s.numerics.profile, "free_surface_flow");
   EXPECT_EQ(s.fluid.kernel, KernelType::wendland);
   EXPECT_DOUBLE_EQ(s.fluid.smoothing, 1.3);
   EXPECT_DOUBLE_EQ(s.fluid.density, 1000.0);

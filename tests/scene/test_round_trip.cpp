@@ -28,8 +28,9 @@ TEST(SceneRoundTrip, DesignExample) {
 TEST(SceneRoundTrip, MinimalCaseWritesDefaultsExplicitly) {
   const Scene s = load_case_string(test::minimal_case, "m.toml");
   const std::string saved = save_case(s);
-  EXPECT_NE(saved.find("smoothing = 1.3"), std::string::npos) << saved;
-  EXPECT_NE(saved.find("viscosity = { model = \"artificial\", alpha = 0.01 }"), std::string::npos) << saved;
+  // still water's numerical defaults (scene_numerics.hpp), written out
+  EXPECT_NE(saved.find("smoothing = 1.4"), std::string::npos) << saved;
+  EXPECT_NE(saved.find("viscosity = { model = \"artificial\", alpha = 0.03 }"), std::string::npos) << saved;
   EXPECT_EQ(saved.find("[beach]"), std::string::npos) << saved;
   EXPECT_TRUE(test::same_scene(s, reload(s)));
 }

@@ -109,6 +109,11 @@ output_interval = 0.01
 [fluid]
 spacing = 0.025
 gravity = [0.0, 0.0, -9.81]
+# Not the still-water defaults for a floating body in 3D (square lattice,
+# Adami walls): on them the water settles for the first 0.05 s and the box
+# sinks 2 mm before its lines bite; this test wants them taut from frame one
+lattice = "hexagonal"
+walls = "dynamic"
 
 [tank]
 size = [0.3, 0.3, 0.25]

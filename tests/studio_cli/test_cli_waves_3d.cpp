@@ -81,20 +81,20 @@ TEST(CliWaves3d, GaugeProbeDampingZoneAndBeachRunOkWithTheThreeDimensionalColumn
   }
 
   // probes.csv: time,probe,x,y,z,pressure, at the probe moved up a kernel
-  // support (2 x 1.3 x 0.04 = 0.104 m) off the floor; about rho g (0.25 -
-  // 0.104) = 1.4 kPa (1503, 1419, 1155 Pa when written: the start's pressure
-  // wave swings it).
-  EXPECT_NE(r.err.find("probe 'p1': moved from [0.3, 0.12, 0.1] to [0.3, 0.12, 0.104]"), std::string::npos)
+  // support (2 x 1.4 x 0.04 = 0.112 m: still water's h = 1.4 dx,
+  // scene_numerics.hpp) off the floor; about rho g (0.25 - 0.112) = 1.35 kPa
+  // (the start's pressure wave swings it).
+  EXPECT_NE(r.err.find("probe 'p1': moved from [0.3, 0.12, 0.1] to [0.3, 0.12, 0.112]"), std::string::npos)
       << r.err;
   const std::vector<std::string> probes = lines_of(dir / "out" / "probes.csv");
   ASSERT_EQ(probes.size(), 4u);
   EXPECT_EQ(probes[0], "time,probe,x,y,z,pressure");
   for (std::size_t k = 1; k < 4; ++k) {
-    EXPECT_EQ(probes[k].find(",p1,0.3,0.12,0.104,"), probes[k].find(',')) << probes[k];
+    EXPECT_EQ(probes[k].find(",p1,0.3,0.12,0.112,"), probes[k].find(',')) << probes[k];
     EXPECT_GT(last_number(probes[k]), 700.0) << probes[k];
     EXPECT_LT(last_number(probes[k]), 2100.0) << probes[k];
   }
-  EXPECT_NEAR(last_number(probes[1]), 1000 * 9.81 * (0.25 - 0.104), 0.1 * 1432);  // t = 0: hydrostatic
+  EXPECT_NEAR(last_number(probes[1]), 1000 * 9.81 * (0.25 - 0.112), 0.1 * 1354);  // t = 0: hydrostatic
 
   // run.h5: the sites in 3D and the series of the CSV files.
   const flotsam::record::RunReader run(dir / "out" / "run.h5");
@@ -105,7 +105,7 @@ TEST(CliWaves3d, GaugeProbeDampingZoneAndBeachRunOkWithTheThreeDimensionalColumn
   ASSERT_EQ(run.info().probes.size(), 1u);
   EXPECT_EQ(run.info().probes[0].x, 0.3);
   EXPECT_EQ(run.info().probes[0].y, 0.12);
-  EXPECT_NEAR(run.info().probes[0].z, 0.104, 1e-12);
+  EXPECT_NEAR(run.info().probes[0].z, 0.112, 1e-12);
   const std::vector<double> elevation = run.gauge_series(0), pressure = run.probe_series(0);
   ASSERT_EQ(elevation.size(), 3u);
   ASSERT_EQ(pressure.size(), 3u);

@@ -96,6 +96,17 @@ flotsam_add_test(body_validation_3d_tests
   LABELS validation)
 target_compile_definitions(body_validation_3d_tests PRIVATE
   FLOTSAM_VALIDATION_OUT="${PROJECT_BINARY_DIR}/validation")
+# The same floating and heeled boxes with the automatic speed of sound (10
+# sqrt(2 g H), 17-18 m/s against the cases' 12 m/s): what a case that writes no
+# numerical [fluid] key runs with (issue 17 item 4, tests/scene/test_numerics.cpp).
+flotsam_add_test(body_validation_3d_defaults_tests
+  SOURCES validation_support.cpp floating_3d_support.cpp floating_3d_test.cpp heeled_box_3d_test.cpp
+  LIBS flotsam_measure flotsam_scene
+  LABELS long
+  PREFIX "AutomaticSoundSpeed.")
+target_compile_definitions(body_validation_3d_defaults_tests PRIVATE
+  FLOTSAM_VALIDATION_OUT="${PROJECT_BINARY_DIR}/validation/automatic_sound_speed"
+  FLOTSAM_VALIDATION_EXTRA_OVERRIDE="fluid.sound_speed=0")
 flotsam_add_test(body_validation_3d_long_tests
   SOURCES validation_support.cpp floating_3d_support.cpp floating_3d_long_test.cpp
   LIBS flotsam_measure flotsam_scene

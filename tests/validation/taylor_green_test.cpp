@@ -30,6 +30,16 @@ double decay_rate(const std::string& spacing) {
   return fit.rate();
 }
 
+// The case writes sound_speed = 10; left automatic (a case with no numerical
+// [fluid] key, tests/scene/test_numerics.cpp) it is the same, 10 x the flow's
+// speed, so the validation below is the defaults' too.
+TEST(TaylorGreen, AutomaticSoundSpeedIsTheCases) {
+  const Compiled written = validation::load_case("taylor-green");
+  const Compiled automatic = validation::load_case("taylor-green", {"fluid.sound_speed=0"});
+  EXPECT_EQ(automatic.model.sound_speed, written.model.sound_speed);
+  EXPECT_DOUBLE_EQ(written.model.sound_speed, 10.0);
+}
+
 TEST(TaylorGreen, DecayRateConverges) {
   const double exact = taylor_green_energy_decay_rate(0.01, 1.0);  // cases/taylor-green.toml: nu, box side
   const double coarse = decay_rate("0.04"), ci = decay_rate("0.02");

@@ -11,16 +11,28 @@
 #include "scene/case_file.hpp"
 
 namespace flotsam::validation {
+namespace {
+
+// A target may run its validations with one more --set (e.g. the 3D floating
+// cases with the automatic speed of sound: body_validation_3d_defaults_tests).
+std::vector<std::string> with_target_override(std::vector<std::string> overrides) {
+#ifdef FLOTSAM_VALIDATION_EXTRA_OVERRIDE
+  overrides.emplace_back(FLOTSAM_VALIDATION_EXTRA_OVERRIDE);
+#endif
+  return overrides;
+}
+
+}  // namespace
 
 Compiled load_case(const std::string& name, const std::vector<std::string>& overrides) {
   const std::string path = std::string(FLOTSAM_SOURCE_DIR) + "/cases/" + name + ".toml";
-  return compile(load_case_file(path, overrides));
+  return compile(load_case_file(path, with_target_override(overrides)));
 }
 
 Compiled load_case_touching_surface(const std::string& name, const std::string& body,
                                     std::vector<std::string> overrides) {
   const std::string path = std::string(FLOTSAM_SOURCE_DIR) + "/cases/" + name + ".toml";
-  Scene scene = load_case_file(path, overrides);
+  Scene scene = load_case_file(path, with_target_override(overrides));
   const Compiled first = compile(scene);
   const double surface = first.model.still_water_surface;
   const auto it = std::find_if(scene.bodies.begin(), scene.bodies.end(),
