@@ -176,4 +176,23 @@ std::array<double, 3> project_to_viewport(const CameraPose& pose, double aspect,
   return {0.5 * (x + 1.0) * width, 0.5 * (1.0 - y) * height, -e[2]};
 }
 
+Ray ray_through_viewport(const CameraPose& pose, double aspect, double x, double y, int width, int height) {
+  const Basis b = basis(sub(pose.target, pose.eye), pose.up);
+  // Normalised device coordinates of the pixel (as project_to_viewport maps them)
+  const double nx = 2.0 * x / std::max(1, width) - 1.0, ny = 1.0 - 2.0 * y / std::max(1, height);
+  Ray ray;
+  if (pose.projection == Projection::perspective) {
+    // Through the eye and the pixel's point on the image plane at unit depth
+    const double ty = std::tan(0.5 * radians(pose.fov_deg)), tx = ty * aspect;
+    ray.origin = pose.eye;
+    ray.direction = normalized(add(b.f, add(scale(b.r, nx * tx), scale(b.u, ny * ty))));
+  } else {
+    // Parallel to the line of sight, from the pixel's point in the eye's plane
+    const double h = 0.5 * pose.height, w = h * aspect;
+    ray.origin = add(pose.eye, add(scale(b.r, nx * w), scale(b.u, ny * h)));
+    ray.direction = b.f;
+  }
+  return ray;
+}
+
 }  // namespace flotsam::render

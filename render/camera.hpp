@@ -58,4 +58,14 @@ Mat4 projection_matrix(const CameraPose& pose, double aspect);
 std::array<double, 3> project_to_viewport(const CameraPose& pose, double aspect, const Vec3& p, int width,
                                           int height);
 
+// The inverse: the line of sight through viewport pixel (x, y) (origin top
+// left), from the near plane's side: every point origin + t direction (t >= 0)
+// lands on that pixel. `direction` is a unit vector. For picking and dragging
+// in the studio's 3D viewport.
+struct Ray {
+  Vec3 origin{0.0, 0.0, 0.0};
+  Vec3 direction{0.0, 0.0, -1.0};
+};
+Ray ray_through_viewport(const CameraPose& pose, double aspect, double x, double y, int width, int height);
+
 }  // namespace flotsam::render

@@ -4,6 +4,7 @@ find_package(Threads REQUIRED)
 add_library(flotsam_session STATIC
   session.cpp
   scene_editor.cpp
+  scene_editor_3d.cpp
 )
 target_include_directories(flotsam_session PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(flotsam_session

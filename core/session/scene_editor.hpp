@@ -92,6 +92,25 @@ class SceneEditor {
   // (world): beyond its outline, along its turned "up".
   std::optional<Vec2d> rotation_handle() const;
 
+  // In a 3D scene (scene_editor_3d.cpp; z up, the floor at z = 0): a body
+  // at `position` sized in proportion to the tank (a fifth of its smallest
+  // side: a box d x d x 0.6 d, a sphere, a cylinder d across and d long, a
+  // wedge d broad, 0.6 d high, d long), moved inside the tank where it
+  // reaches out; a mooring of body `body` anchored at
+  // `anchor`, attached at the point of the body's box (a sphere: its surface)
+  // nearest the anchor, no slack, the stiffness rho g A of the body's
+  // waterplane A (whole line, N/m); a gauge at (x, y); a probe at `position`.
+  // They are selected, as in 2D.
+  std::size_t add_body_at(ShapeType type, Vec3d position);
+  std::size_t add_mooring_at(std::size_t body, Vec3d anchor);
+  std::size_t add_gauge_at(double x, double y);
+  std::size_t add_probe_at(Vec3d position);
+  // The point of the selection a 3D drag moves (a body's position, a
+  // mooring's anchor, a probe, a gauge's foot on the floor); move it by a
+  // 3D `delta` (a gauge keeps to the floor, a mooring's anchor moves as given)
+  std::optional<Vec3d> selected_point() const;
+  bool move_selected_by(Vec3d delta);  // m; false: nothing selected that moves in 3D
+
   // What is wrong with the scene, in the loader's words ("" when it loads)
   std::string problems() const;
   // About how many particles the scene makes (fluid, then walls and bodies)
@@ -123,5 +142,9 @@ class SceneEditor {
 // A body's outline in the world frame (closed polygon; a cylinder as 48
 // points). Empty when the shape is impossible.
 std::vector<Vec2d> body_outline(const BodySpec& body);
+// Half a 3D body's extents along its own axes, before its orientation turns
+// it (a wedge: about its middle, half its height above its keel apex; a
+// mesh: 0, its size is in its file), m
+Vec3d body_half_extents(const ShapeSpec& shape);
 
 }  // namespace flotsam::session

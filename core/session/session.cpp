@@ -108,7 +108,11 @@ RunConstants constants_of(const Model& m, const Snapshot& s) {
   c.sound_speed = m.sound_speed;
   c.eos_stiffness = m.eos_stiffness;
   c.eos_gamma = m.eos_gamma;
-  c.gravity = std::hypot(m.gravity[0], m.gravity[1]);
+  // |g| and the water's height along the vertical: y in 2D (as it always
+  // was), z in 3D (z up)
+  const bool three_d = m.dimension == 3;
+  c.gravity = three_d ? std::hypot(m.gravity[0], m.gravity[1], m.gravity[2]) : std::hypot(m.gravity[0], m.gravity[1]);
+  const std::vector<float>& vertical = three_d ? s.z : s.y;
   double lo[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   double hi[2] = {-lo[0], -lo[1]};
   double fy_lo = lo[0], fy_hi = hi[0];
@@ -118,8 +122,8 @@ RunConstants constants_of(const Model& m, const Snapshot& s) {
     lo[1] = std::min(lo[1], static_cast<double>(s.y[i]));
     hi[1] = std::max(hi[1], static_cast<double>(s.y[i]));
     if (s.kind[i] == 0) {
-      fy_lo = std::min(fy_lo, static_cast<double>(s.y[i]));
-      fy_hi = std::max(fy_hi, static_cast<double>(s.y[i]));
+      fy_lo = std::min(fy_lo, static_cast<double>(vertical[i]));
+      fy_hi = std::max(fy_hi, static_cast<double>(vertical[i]));
     }
   }
   if (s.size() == 0) {

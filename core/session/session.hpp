@@ -54,7 +54,7 @@ struct RunConstants {
   double eos_stiffness = 0.0;    // B, Pa
   double eos_gamma = 7.0;
   double gravity = 9.81;         // |g|, m/s^2
-  double water_height = 0.0;     // max - min fluid y at t = 0, m
+  double water_height = 0.0;     // max - min fluid y (3D: z) at t = 0, m
   std::array<double, 2> view_min{0.0, 0.0};  // particles at t = 0 plus a fifth of
   std::array<double, 2> view_max{1.0, 1.0};  //   their height above (splashes), m
   std::size_t fluid = 0, wall = 0, body = 0;  // particles at t = 0

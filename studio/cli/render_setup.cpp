@@ -39,7 +39,12 @@ void tank_and_camera(const record::RunInfo& info, const std::vector<std::string>
       throw CaseError("--view " + e.file.substr(set_view.size()), e.line, e.column, e.key, e.message);
     }
   }
-  if (scene.dimension() != 3) return;
+  if (scene.dimension() == 3) apply_scene_view(scene, s);
+}
+
+}  // namespace
+
+void apply_scene_view(const Scene& scene, render::FrameStyle& s) {
   s.tank_min = {0.0, 0.0, 0.0};
   s.tank_max = scene.tank.size;
   if (!scene.view) return;
@@ -60,8 +65,6 @@ void tank_and_camera(const record::RunInfo& info, const std::vector<std::string>
   s.camera.fov_deg = v.fov_deg;
   s.camera.height = v.height;
 }
-
-}  // namespace
 
 render::FrameStyle frame_style_for(const record::RunInfo& info, render::Field field, std::array<int, 2> size,
                                    const FrameLayers& layers, const std::vector<std::string>& view_overrides) {

@@ -10,6 +10,7 @@
 #include "frame_layers.hpp"
 #include "frame_style.hpp"
 #include "record/run_info.hpp"
+#include "scene/scene.hpp"
 
 namespace flotsam::cli {
 
@@ -23,5 +24,9 @@ inline constexpr std::array<int, 2> kDefaultFrameSize{1280, 720};
 render::FrameStyle frame_style_for(const record::RunInfo& info, render::Field field,
                                    std::array<int, 2> size = kDefaultFrameSize, const FrameLayers& layers = {},
                                    const std::vector<std::string>& view_overrides = {});
+
+// A 3D scene's tank ([0, tank.size]) and its [view] table (camera, water,
+// slice) into `s`; what [view] leaves out keeps s's values
+void apply_scene_view(const Scene& scene, render::FrameStyle& s);
 
 }  // namespace flotsam::cli

@@ -25,6 +25,8 @@ add_library(flotsam_studio_app STATIC
   scene_panel.cpp
   plots_panel.cpp
   viewport_panel.cpp
+  viewport_3d_panel.cpp
+  orbit_camera.cpp
   gl_viewport.cpp)
 target_include_directories(flotsam_studio_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flotsam_studio_app

@@ -48,14 +48,27 @@ void StudioApp::scene_panel() {
                                           {"flap", Tool::flap},         {"mooring", Tool::mooring},
                                           {"gauge", Tool::gauge},       {"probe", Tool::probe},
                                           {"damping zone", Tool::damping_zone}, {"water", Tool::water}};
-  for (std::size_t k = 0; k < std::size(kTools); ++k) {
+  // A 3D scene: a sphere besides the 2D shapes; no water blocks by the mouse
+  static constexpr ToolButton kTools3d[] = {{"cylinder", Tool::cylinder}, {"box", Tool::box},
+                                            {"sphere", Tool::sphere},     {"wedge", Tool::wedge},
+                                            {"piston", Tool::paddle},     {"mooring", Tool::mooring},
+                                            {"gauge", Tool::gauge},       {"probe", Tool::probe},
+                                            {"flap", Tool::flap},         {"damping zone", Tool::damping_zone}};
+  const bool three = three_d();
+  const std::size_t n = three ? std::size(kTools3d) : std::size(kTools);
+  for (std::size_t k = 0; k < n; ++k) {
+    const ToolButton& b = three ? kTools3d[k] : kTools[k];
     if (k != 0 && k != 5) ImGui::SameLine();
-    const bool active = tool_ == kTools[k].tool;
+    const bool active = tool_ == b.tool;
     if (active) ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.75f, 0.55f, 0.1f, 1.0f));
-    if (ImGui::Button(kTools[k].label)) tool_ = active ? Tool::select : kTools[k].tool;
+    if (ImGui::Button(b.label)) tool_ = active ? Tool::select : b.tool;
     if (active) ImGui::PopStyleColor();
   }
-  if (tool_ == Tool::mooring) {
+  if (tool_ == Tool::mooring && three) {
+    ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "click the anchor on the floor (for the selected body, or the nearest; Esc)");
+  } else if (tool_ != Tool::select && three) {
+    ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "click to place: bodies on the still water, gauges on the floor (Esc)");
+  } else if (tool_ == Tool::mooring) {
     ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "click the anchor point (for the selected body, or the nearest; Esc)");
   } else if (tool_ == Tool::damping_zone) {
     ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "click where it starts: it runs to the end wall (Esc)");
@@ -63,7 +76,10 @@ void StudioApp::scene_panel() {
     ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "click to place (Esc)");
   }
   ImGui::PushTextWrapPos(0.0f);
-  ImGui::TextDisabled("drag the tank's corner (white square) to resize it, the blue square on its right wall to set the water");
+  if (three)
+    ImGui::TextDisabled("drag an object's point to move it; type its coordinates in the inspector; the tank in Tank");
+  else
+    ImGui::TextDisabled("drag the tank's corner (white square) to resize it, the blue square on its right wall to set the water");
   ImGui::PopTextWrapPos();
   object_list();
   if (const auto sel = editor_.selection();

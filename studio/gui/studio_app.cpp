@@ -13,6 +13,7 @@
 
 #include "imgui.h"
 #include "panel_common.hpp"
+#include "render_setup.hpp"
 #include "replay.hpp"
 
 namespace flotsam::studio {
@@ -56,6 +57,15 @@ bool StudioApp::open(const fs::path& path, std::string& error) {
       const auto& info = replay_->reader->info();
       view_.fit({info.view_min[0], info.view_min[1]}, {info.view_max[0], info.view_max[1]});
       fit_pending_ = false;
+      if (info.dimension == 3) {
+        // The tank and the look of its frames as flotsam render takes them from the recorded case
+        const render::FrameStyle rs = cli::frame_style_for(info, field_);
+        replay_tank_min_ = rs.tank_min;
+        replay_tank_max_ = rs.tank_max;
+        water_draw_ = rs.water;
+        surface_plain_ = rs.surface_plain;
+        set_slice(rs.slice_axis, rs.slice_at);
+      }
     } else {
       session::SceneEditor e = session::SceneEditor::load(path);
       replay_.reset();
@@ -67,7 +77,14 @@ bool StudioApp::open(const fs::path& path, std::string& error) {
       mode_ = Mode::live;
       fit_pending_ = true;
       fit_after_ = 0;
+      // A 3D case's [view]: how the water is drawn and its slice, as flotsam run draws them
+      render::FrameStyle look;
+      if (editor_.scene().dimension() == 3) cli::apply_scene_view(editor_.scene(), look);
+      water_draw_ = look.water;
+      surface_plain_ = look.surface_plain;
+      set_slice(look.slice_axis, look.slice_at);
     }
+    orbit_ = OrbitCamera{};  // framed on the new tank at its first 3D frame
   } catch (const std::exception& e) {
     error = e.what();
     return false;
@@ -303,8 +320,9 @@ render::FrameStyle StudioApp::current_style(int width, int height) const {
   render::RunScales scales;
   if (mode_ == Mode::replay && replay_) {
     const auto& info = replay_->reader->info();
-    scales = {info.rest_density, info.sound_speed, info.eos_stiffness, info.eos_gamma,
-              std::hypot(info.gravity[0], info.gravity[1]), info.water_height};
+    const double g = info.dimension == 3 ? std::hypot(info.gravity[0], info.gravity[1], info.gravity[2])
+                                         : std::hypot(info.gravity[0], info.gravity[1]);
+    scales = {info.rest_density, info.sound_speed, info.eos_stiffness, info.eos_gamma, g, info.water_height};
     s.spacing = info.spacing;
     s.title = info.case_name + " (replay)";
   } else if (frame_ && frame_->constants) {
@@ -335,6 +353,17 @@ render::FrameStyle StudioApp::current_style(int width, int height) const {
   }
   s.world_min = view_.world_min();
   s.world_max = view_.world_max();
+  if (three_d()) {
+    // render/'s 3D frame of the tank's box through the studio's camera
+    s.dimension = 3;
+    s.tank_min = mode_ == Mode::replay ? replay_tank_min_ : render::Vec3{0.0, 0.0, 0.0};
+    s.tank_max = tank_box_max();
+    s.camera = orbit_.camera();
+    s.water = water_draw_;
+    s.surface_plain = surface_plain_;
+    s.slice_axis = slice_axis_;
+    s.slice_at = slice_at_;
+  }
   return s;
 }
 
@@ -406,7 +435,10 @@ void StudioApp::shortcuts() {
     tool_ = Tool::select;
     editor_.select(std::nullopt);
   }
-  if (ImGui::IsKeyPressed('F', false)) view_.reset();
+  if (ImGui::IsKeyPressed('F', false)) {
+    view_.reset();
+    orbit_.reset();
+  }
 }
 
 void StudioApp::menu_bar() {

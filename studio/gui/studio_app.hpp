@@ -13,8 +13,10 @@
 #include <optional>
 #include <string>
 
+#include "camera.hpp"
 #include "file_browser.hpp"
 #include "frame_style.hpp"
+#include "orbit_camera.hpp"
 #include "run_recording.hpp"
 #include "session/scene_editor.hpp"
 #include "session/session.hpp"
@@ -34,7 +36,7 @@ enum class Mode { none, live, replay };
 
 // What a left click in the viewport does: select (and drag, or turn by the
 // handle), or place a new object of that kind (paddle: a piston)
-enum class Tool { select, cylinder, box, wedge, paddle, flap, mooring, gauge, probe, damping_zone, water };
+enum class Tool { select, cylinder, box, wedge, paddle, flap, mooring, gauge, probe, damping_zone, water, sphere };
 
 // What the case loader's `message` says about dotted key `key` (shown under
 // that key's row in the inspector); "" when it is about another key
@@ -75,6 +77,15 @@ class StudioApp {
   // before a frame has shown particles)
   std::optional<Vec2d> world_at(float x, float y) const;
   std::optional<std::array<float, 2>> pixel_of(const Vec2d& world) const;
+  // The 3D viewport (a 3D case or run): window pixel of a world point as
+  // last drawn (nullopt before a frame, or behind the eye), the line of
+  // sight through a window pixel, the camera
+  bool three_d() const;
+  std::optional<std::array<float, 2>> pixel_of_3d(const Vec3d& world) const;
+  std::optional<render::Ray> ray_at(float x, float y) const;
+  OrbitCamera& orbit_camera() { return orbit_; }
+  // The slice (render's [view] slice): axis 0 x, 1 y, 2 z, -1 none; at, m
+  void set_slice(int axis, double at);
   // Replay: write the current view as view_FRAME_FIELD.png (1280x720) beside
   // run.h5; the path, or nullopt with `error` set
   std::optional<std::filesystem::path> export_view(std::string& error);
@@ -122,6 +133,15 @@ class StudioApp {
   void place(Tool tool, const Vec2d& world);
   void draw_overlays(const std::function<Vec2(Vec2)>& to_screen, const Snapshot& snap);
 
+  // viewport_3d_panel.cpp: the 3D viewport, its controls, placing and dragging in 3D
+  void view_controls_3d();
+  void viewport_window_3d();  // inside viewport_window's window, the geometry set
+  void place_3d(Tool tool, const render::Ray& ray);
+  void draw_overlays_3d();
+  void frame_orbit_camera();  // (re)frame the camera on the tank when it is new or resized
+  std::optional<render::CameraPose> viewport_pose() const;  // the camera of the last drawn 3D frame
+  render::Vec3 tank_box_max() const;  // the tank's inside is [0, this] (a replay: its recorded box)
+
   void send_scene();     // editor -> session (restart from the edited scene)
   void save(const std::filesystem::path& path);
   render::FrameStyle current_style(int width, int height) const;
@@ -144,6 +164,19 @@ class StudioApp {
   bool vectors_ = false;
   int plot_body_ = 0;       // the body (or paddle) the plots show
   int plot_sites_ = 0;       // ... or 1: the wave gauges, 2: the pressure probes
+
+  // 3D view: the camera, how the water is drawn, the slice, the box the
+  // camera was framed on; a 3D drag (the plane it moves on: through `drag_point_`
+  // with normal `drag_normal_`) or an orbit in progress
+  OrbitCamera orbit_;
+  render::WaterDraw water_draw_ = render::WaterDraw::surface;
+  bool surface_plain_ = false;
+  int slice_axis_ = -1;
+  double slice_at_ = 0.0;
+  render::Vec3 framed_box_{0.0, 0.0, 0.0};
+  render::Vec3 replay_tank_min_{0.0, 0.0, 0.0}, replay_tank_max_{1.0, 1.0, 1.0};
+  render::Vec3 drag_point_{0.0, 0.0, 0.0}, drag_normal_{0.0, 0.0, 1.0};
+  bool orbiting_ = false;
 
   // Viewport geometry of the last frame (window pixels)
   int vp_x_ = 0, vp_y_ = 0, vp_w_ = 0, vp_h_ = 0;

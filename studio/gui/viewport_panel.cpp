@@ -38,6 +38,10 @@ void StudioApp::view_controls() {
     ImGui::SetNextItemWidth(200.0f);
     ImGui::InputScalarN("min, max", ImGuiDataType_Double, fixed_range_, 2, nullptr, nullptr, "%.4g");
   }
+  if (three_d()) {
+    view_controls_3d();  // the camera, the water, the slice
+    return;
+  }
   ImGui::Checkbox("velocity vectors", &vectors_);
   ImGui::SameLine();
   if (ImGui::Button("Fit (F)")) view_.reset();
@@ -61,7 +65,8 @@ void StudioApp::viewport_window() {
   vp_w_ = static_cast<int>(size.x);
   vp_h_ = static_cast<int>(size.y);
   vp_style_.reset();
-  if (!current_snapshot()) {
+  if (!current_snapshot() || three_d()) {
+    if (current_snapshot()) viewport_window_3d();
     ImGui::End();
     return;
   }
@@ -139,7 +144,8 @@ void StudioApp::viewport_window() {
 // A new object of the tool's kind at a world point
 void StudioApp::place(Tool tool, const Vec2d& w) {
   switch (tool) {
-    case Tool::select: return;
+    case Tool::select:
+    case Tool::sphere: return;  // 3D only (viewport_3d_panel.cpp)
     case Tool::cylinder:
     case Tool::box:
     case Tool::wedge: {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "camera.hpp"
 
@@ -42,7 +43,6 @@ void expect_framed(const CameraPose& pose) {
   EXPECT_NEAR(0.5 * (b[1] + b[3]), 0.5 * kH, 0.02 * kH);
 }
 
-}  // namespace
 
 TEST(Camera, DefaultFramesTheTankFromTheFrontLeftAbove) {
   const CameraPose pose = frame_camera(Camera{}, kLo, kHi, kAspect);
@@ -92,3 +92,25 @@ TEST(Camera, UpAlongTheLineOfSightStillGivesAFrame) {
   EXPECT_NEAR(q[0], 0.5 * kW, 1e-3);
   EXPECT_NEAR(q[1], 0.5 * kH, 1e-3);
 }
+
+// The ray through a point's pixel passes through the point, in both projections
+TEST(Camera, TheRayThroughAPointsPixelPassesThroughThePoint) {
+  for (const Projection proj : {Projection::perspective, Projection::orthographic}) {
+    Camera c;
+    c.projection = proj;
+    const CameraPose pose = frame_camera(c, kLo, kHi, kAspect);
+    for (const Vec3& p : {Vec3{0.2, 0.1, 0.3}, Vec3{2.9, 0.8, 1.1}, Vec3{1.5, 0.5, 0.0}}) {
+      const auto q = project_to_viewport(pose, kAspect, p, kW, kH);
+      const Ray r = ray_through_viewport(pose, kAspect, q[0], q[1], kW, kH);
+      // Distance of p from the line: |(p - o) x d| with |d| = 1
+      const Vec3 a{p[0] - r.origin[0], p[1] - r.origin[1], p[2] - r.origin[2]};
+      const Vec3& d = r.direction;
+      EXPECT_NEAR(d[0] * d[0] + d[1] * d[1] + d[2] * d[2], 1.0, 1e-12);
+      const Vec3 x{a[1] * d[2] - a[2] * d[1], a[2] * d[0] - a[0] * d[2], a[0] * d[1] - a[1] * d[0]};
+      EXPECT_LT(std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]), 1e-5) << "projection " << static_cast<int>(proj);
+      EXPECT_GT(a[0] * d[0] + a[1] * d[1] + a[2] * d[2], 0.0) << "the point is ahead along the ray";
+    }
+  }
+}
+
+}  // namespace
