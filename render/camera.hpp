@@ -22,6 +22,7 @@ struct Camera {
   Vec3 up{0.0, 0.0, 1.0};        // up in the picture
   double fov_deg = 30.0;         // perspective: vertical field of view, deg
   std::optional<double> height;  // orthographic: height shown at the target, m (unset: framed)
+  bool operator==(const Camera&) const = default;
 };
 
 // The default direction from the target to the eye: 35 deg round from the

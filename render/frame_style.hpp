@@ -29,6 +29,7 @@ struct FieldRanges {
   std::array<double, 2> pressure{-1.0, 1.0};  // Pa
   std::array<double, 2> density{999.0, 1001.0};  // kg/m^3
   const std::array<double, 2>& of(Field f) const;
+  bool operator==(const FieldRanges&) const = default;
 };
 
 // The constants of a run the default ranges come from
@@ -53,21 +54,25 @@ struct BodyOutline {
   std::string name;
   std::vector<std::array<double, 2>> outline;  // closed polygon, body frame about the centre of mass, m
   bool paddle = false;                         // a wavemaker paddle (its own colour)
+  bool operator==(const BodyOutline&) const = default;
 };
 struct MooringLine {
   std::string body;                        // name of the body it holds
   std::array<double, 3> anchor{0.0, 0.0, 0.0};      // world, m (z: 3D only, 0 in 2D)
   std::array<double, 3> attachment{0.0, 0.0, 0.0};  // body frame about the centre of mass, m (z: 3D only)
+  bool operator==(const MooringLine&) const = default;
 };
 struct GaugeLine {
   std::string name;
   double x = 0.0;  // m
   double y = 0.0;  // m (3D: the vertical line at x, y)
+  bool operator==(const GaugeLine&) const = default;
 };
 struct SceneOverlay {
   std::vector<BodyOutline> bodies;
   std::vector<MooringLine> moorings;
   std::vector<GaugeLine> gauges;
+  bool operator==(const SceneOverlay&) const = default;
 };
 
 struct FrameStyle {
@@ -105,6 +110,7 @@ struct FrameStyle {
   bool surface_plain = false;
   int slice_axis = -1;   // 0 x, 1 y, 2 z; -1 no slice
   double slice_at = 0.0;  // m
+  bool operator==(const FrameStyle&) const = default;
 };
 
 }  // namespace flotsam::render

@@ -181,6 +181,10 @@ class StudioApp {
   // Viewport geometry of the last frame (window pixels)
   int vp_x_ = 0, vp_y_ = 0, vp_w_ = 0, vp_h_ = 0;
   std::optional<render::FrameStyle> vp_style_;
+  // What the viewport last drew (live): held, so the frame is not freed and
+  // its address reused; the same frame in the same style is shown again, not redrawn
+  std::shared_ptr<const session::Frame> drawn_frame_;
+  std::optional<render::FrameStyle> drawn_style_;
 
   // Interaction
   Tool tool_ = Tool::select;

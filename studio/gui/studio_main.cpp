@@ -9,6 +9,7 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -144,6 +145,9 @@ int run(const Options& o) {
       if (o.frames >= 0 && !o.paused) app.start();
       const auto begin = std::chrono::steady_clock::now();
       int frame = 0;
+      // The UI's frame rate once particles show: frames and seconds since the first of them
+      int drawn = 0;
+      std::chrono::steady_clock::time_point first_drawn{};
       while (!glfwWindowShouldClose(window) && !app.quit_requested()) {
         glfwPollEvents();
         // --steer: once the run has passed its time, as the Steering sliders do
@@ -168,6 +172,7 @@ int run(const Options& o) {
         app.draw_viewport(fh);
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         ++frame;
+        if (app.has_particles() && drawn++ == 0) first_drawn = std::chrono::steady_clock::now();
         // --frames N: stop after N frames (a few more, up to 20 s, until
         // the scene has compiled and shows particles)
         // --until T: and until the frame on screen shows the live run at T s
@@ -205,6 +210,11 @@ int run(const Options& o) {
         if (last) break;
       }
       if (o.frames >= 0) std::cerr << "flotsam-studio: " << frame << " frames; " << app.status_line() << '\n';
+      if (o.frames >= 0 && drawn > 1) {
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - first_drawn).count();
+        std::fprintf(stderr, "flotsam-studio: %d frames with particles in %.2f s: %.1f fps at %dx%d\n", drawn - 1, s,
+                     (drawn - 1) / std::max(s, 1e-9), width, height);
+      }
     }
   }
   ImGui_ImplOpenGL3_Shutdown();

@@ -342,7 +342,14 @@ void StudioApp::draw_overlays(const std::function<Vec2(Vec2)>& to_screen, const 
 void StudioApp::draw_viewport(int framebuffer_height) {
   const Snapshot* s = current_snapshot();
   if (!s || !vp_style_) return;
+  // The live frame on screen unchanged and the view too: the last image again
+  // (a 3D frame of many particles costs more than the UI around it)
+  if (mode_ == Mode::live && frame_ && drawn_frame_ == frame_ && drawn_style_ == vp_style_ &&
+      backend_.show_last(vp_x_, vp_y_, framebuffer_height))
+    return;
   backend_.draw(*s, *vp_style_, vp_x_, vp_y_, framebuffer_height);
+  drawn_frame_ = mode_ == Mode::live ? frame_ : nullptr;
+  drawn_style_ = vp_style_;
 }
 
 }  // namespace flotsam::studio

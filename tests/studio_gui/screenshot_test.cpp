@@ -16,6 +16,7 @@
 #include "image.hpp"
 #include "record/reader.hpp"
 #include "renderer.hpp"
+#include "scene_3d.hpp"
 #include "tank_case.hpp"
 
 namespace {
@@ -139,6 +140,69 @@ ramp = 0.2
   EXPECT_GT(std::strtol(text.c_str() + steps + 6, nullptr, 10), 500) << "0.4 s of steps at dt about 5e-4 s: " << text;
   // A --steer of a key that is not live is a usage error
   EXPECT_EQ(run("xvfb-run -a '" FLOTSAM_STUDIO_EXE "' '" + c.string() + "' --frames 2 --steer 0.1:tank.water_depth=0.2 2> /dev/null"), 1);
+}
+
+// A 3D case in the window: the viewport shows render/'s 3D frame (the
+// tank's box: its far faces and edges in their exact colours, no wall
+// particles as a 2D frame draws them); --steer and --until work on it
+TEST(StudioScreenshot, A3dCaseShowsThe3dViewportAndSteers) {
+  if (!have("xvfb-run")) GTEST_SKIP() << "xvfb-run not found (Debian package xvfb)";
+  const fs::path dir = fs::temp_directory_path() / ("flotsam-studio-shot3d-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path c = dir / "shot-3d.toml";
+  std::ofstream(c) << R"([case]
+name = "shot-3d"
+end_time = 1.0
+output_interval = 0.002
+[fluid]
+spacing = 0.025
+gravity = [0.0, 0.0, -9.81]
+[tank]
+size = [0.4, 0.3, 0.25]
+water_depth = 0.12
+[[body]]
+name = "box"
+shape = { type = "box", size = [0.15, 0.15, 0.08] }
+position = [0.2, 0.15, 0.12]
+density = 500.0
+[[mooring]]
+body = "box"
+anchor = [0.05, 0.05, 0.0]
+attachment = [-0.075, -0.075, -0.04]
+stiffness = 100.0
+)";
+  const fs::path png = dir / "shot-3d.png", err = dir / "stderr.txt";
+  const std::string cmd = "OMP_NUM_THREADS=1 xvfb-run -a -s '-screen 0 1280x800x24' '" FLOTSAM_STUDIO_EXE "' '" +
+                          c.string() + "' --frames 5 --until 0.004 --steer 0.002:fluid.cfl=0.15 --screenshot '" +
+                          png.string() + "' --size 1024x700 2> '" + err.string() + "'";
+  ASSERT_EQ(run(cmd), 0) << cmd;
+  std::ifstream in(err);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("steered fluid.cfl = 0.15"), std::string::npos) << text;
+  const std::size_t t = text.find("t = ", text.find("frames; "));
+  ASSERT_NE(t, std::string::npos) << text;
+  EXPECT_GE(std::strtod(text.c_str() + t + 4, nullptr), 0.004) << text;
+
+  const flotsam::render::Image img = flotsam::render::read_png(png);
+  ASSERT_EQ(img.width, 1024);
+  ASSERT_EQ(img.height, 700);
+  // In the viewport (right of the panel, above the plots): the tank's faces
+  // and edges; many colours (lit spheres, the shaded surface); hardly any
+  // wall grey (a 2D frame of this tank would be framed in it)
+  int tank = 0, wall = 0;
+  std::set<int> colours;
+  for (int y = 20; y < 700 - 230; ++y)
+    for (int x = 372; x < 860; ++x) {
+      const auto p = img.at(x, y);
+      if (p == flotsam::render::kTankFloorColor || p == flotsam::render::kTankWallFaceColor ||
+          p == flotsam::render::kTankEdgeColor)
+        ++tank;
+      if (p == flotsam::render::kWallColor) ++wall;
+      colours.insert(p.r << 16 | p.g << 8 | p.b);
+    }
+  EXPECT_GT(tank, 2000) << "the tank's box";
+  EXPECT_LT(wall, 50) << "no wall particles";
+  EXPECT_GT(colours.size(), 100u) << "shading";
 }
 
 TEST(StudioScreenshot, AMissingCaseIsExitOne) {
