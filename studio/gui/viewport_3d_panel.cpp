@@ -148,8 +148,10 @@ void StudioApp::viewport_window_3d() {
   const bool hovered = ImGui::IsItemHovered(), active = ImGui::IsItemActive();
   // The camera: wheel, right / middle drag, keys (not while typing)
   if (hovered && io.MouseWheel != 0.0f) orbit_.zoom(std::pow(1.15, io.MouseWheel));
-  if (active && (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle)))
-    orbit_.pan(io.MouseDelta.x, io.MouseDelta.y, render::frame_layout(*vp_style_).plot[3] - render::frame_layout(*vp_style_).plot[1]);
+  if (active && (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle))) {
+    const render::FrameLayout l = render::frame_layout(*vp_style_);
+    orbit_.pan(io.MouseDelta.x, io.MouseDelta.y, l.plot[3] - l.plot[1]);
+  }
   if (!io.WantTextInput && !io.KeyCtrl) {
     if (ImGui::IsKeyPressed('1', false)) orbit_.look_along(ViewAxis::front);
     if (ImGui::IsKeyPressed('2', false)) orbit_.look_along(ViewAxis::side);

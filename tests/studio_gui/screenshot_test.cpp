@@ -147,20 +147,7 @@ ramp = 0.2
 // particles as a 2D frame draws them); --steer and --until work on it
 TEST(StudioScreenshot, A3dCaseShowsThe3dViewportAndSteers) {
   if (!have("xvfb-run")) GTEST_SKIP() << "xvfb-run not found (Debian package xvfb)";
-  const fs::path dir = fs::temp_directory_path() / ("flotsam-studio-shot3d-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const fs::path c = dir / "shot-3d.toml";
-  std::ofstream(c) << R"([case]
-name = "shot-3d"
-end_time = 1.0
-output_interval = 0.002
-[fluid]
-spacing = 0.025
-gravity = [0.0, 0.0, -9.81]
-[tank]
-size = [0.4, 0.3, 0.25]
-water_depth = 0.12
-[[body]]
+  const fs::path c = flotsam::studio::test::basin_3d_case("shot-3d", 0.025, 1.0, R"([[body]]
 name = "box"
 shape = { type = "box", size = [0.15, 0.15, 0.08] }
 position = [0.2, 0.15, 0.12]
@@ -170,7 +157,8 @@ body = "box"
 anchor = [0.05, 0.05, 0.0]
 attachment = [-0.075, -0.075, -0.04]
 stiffness = 100.0
-)";
+)");
+  const fs::path dir = c.parent_path();
   const fs::path png = dir / "shot-3d.png", err = dir / "stderr.txt";
   const std::string cmd = "OMP_NUM_THREADS=1 xvfb-run -a -s '-screen 0 1280x800x24' '" FLOTSAM_STUDIO_EXE "' '" +
                           c.string() + "' --frames 5 --until 0.004 --steer 0.002:fluid.cfl=0.15 --screenshot '" +

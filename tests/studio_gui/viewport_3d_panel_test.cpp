@@ -8,13 +8,12 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <unistd.h>
 
 #include "headless_ui.hpp"
 #include "imgui.h"
 #include "session/scene_editor.hpp"
 #include "studio_app.hpp"
+#include "tank_case.hpp"
 
 namespace flotsam::studio {
 namespace {
@@ -22,25 +21,8 @@ namespace {
 namespace fs = std::filesystem;
 using test::Headless;
 
-// A small 3D basin: 0.4 x 0.3 x 0.25 m, water 0.12 m deep, dx = 0.02 (about
-// 2000 water particles), no objects
-fs::path basin_3d() {
-  const fs::path dir = fs::temp_directory_path() / ("flotsam-studio-3d-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const fs::path p = dir / "basin-3d.toml";
-  std::ofstream(p) << R"([case]
-name = "basin-3d"
-end_time = 0.05
-output_interval = 0.01
-[fluid]
-spacing = 0.02
-gravity = [0.0, 0.0, -9.81]
-[tank]
-size = [0.4, 0.3, 0.25]
-water_depth = 0.12
-)";
-  return p;
-}
+// A small 3D basin (about 2000 water particles at dx = 0.02), no objects
+fs::path basin_3d() { return test::basin_3d_case("basin-3d", 0.02, 0.05); }
 
 struct Open3d {
   Headless ui;
