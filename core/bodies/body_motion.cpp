@@ -160,18 +160,24 @@ void gather_body_loads(const std::vector<BodyModel>& models, const std::vector<M
 
 PaddleDrive compiled_drive(const PaddleMotion& p) { return steady_drive(p.omega, 0.5 * p.stroke, p.second_order_amplitude); }
 
+PaddleRamp paddle_ramp(double ramp, double t) {
+  constexpr double kPi = 3.14159265358979323846;
+  PaddleRamp r;
+  if (ramp > 0 && t < ramp) {
+    r.value = 0.5 * (1 - std::cos(kPi * t / ramp));
+    r.rate = 0.5 * kPi / ramp * std::sin(kPi * t / ramp);
+  }
+  return r;
+}
+
 void paddle_state(const BodyModel& paddle, double t, BodyState& b) {
   paddle_state(paddle, compiled_drive(*paddle.paddle), t, b);
 }
 
 void paddle_state(const BodyModel& paddle, const PaddleDrive& drive, double t, BodyState& b) {
   const PaddleMotion& p = *paddle.paddle;
-  constexpr double kPi = 3.14159265358979323846;
-  double r = 1.0, dr = 0.0;
-  if (p.ramp > 0 && t < p.ramp) {
-    r = 0.5 * (1 - std::cos(kPi * t / p.ramp));
-    dr = 0.5 * kPi / p.ramp * std::sin(kPi * t / p.ramp);
-  }
+  const PaddleRamp ramp = paddle_ramp(p.ramp, t);
+  const double r = ramp.value, dr = ramp.rate;
   // X = r (S/2 sin phi + A2 sin 2 phi); S/2, A2 and omega = dphi/dt glide after a change
   const DriveValues d = drive_at(drive, t);
   const double half = d.amplitude, a2 = d.second;
@@ -187,8 +193,14 @@ void paddle_state(const BodyModel& paddle, const PaddleDrive& drive, double t, B
     law_all += c.x;
     rate_all += c.rate;
   }
-  const double x = r * law_all;
-  const double dx = dr * law_all + r * rate_all;
+  double x = r * law_all;
+  double dx = dr * law_all + r * rate_all;
+  // Active absorption's correction (waves/schaffer_klopman_2000_absorption.hpp; none without it: bits unchanged)
+  const AbsorberState& c = drive.absorber;
+  if (c.offset != 0.0 || c.velocity != 0.0) {
+    x += absorber_offset(c, t);
+    dx += c.velocity;
+  }
   if (!p.flap) {
     b.position = {p.rest_position[0] + x, p.rest_position[1]};
     b.velocity = {dx, 0.0};

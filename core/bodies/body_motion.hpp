@@ -58,6 +58,12 @@ void paddle_state(const BodyModel& paddle, const PaddleDrive& drive, double t, B
 void paddle_state(const BodyModel& paddle, double t, BodyState& state);
 // The drive of a paddle as compiled (never steered).
 PaddleDrive compiled_drive(const PaddleMotion& paddle);
+// The start-up ramp r(t) = (1 - cos(pi t / ramp)) / 2 until t = ramp (1 after
+// it, and without a ramp) and its rate dr/dt (1/s).
+struct PaddleRamp {
+  double value = 1.0, rate = 0.0;
+};
+PaddleRamp paddle_ramp(double ramp, double t);
 
 // Put every body particle where its body is: x = X + R(angle) offset,
 // v = V + omega x (x - X).

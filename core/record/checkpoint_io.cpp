@@ -272,17 +272,24 @@ std::optional<Checkpoint> read_checkpoint(hid_t file) {
   if (h5::has_attr(root.get(), "paddles")) {
     const long long paddles_attr = h5::read_attr_int(root.get(), "paddles");
     const hsize_t paddle_rows = fixed_rows(s, "paddles", sizeof(double), file_size);
-    if (paddles_attr < 0 || paddle_rows % kPaddleValues != 0 ||
-        static_cast<hsize_t>(paddles_attr) != paddle_rows / kPaddleValues)
+    // 16 values a paddle, or the 12 of a flotsam before active absorption (its absorber stays 0)
+    const auto paddle_total = static_cast<hsize_t>(paddles_attr);
+    const hsize_t width = paddle_total > 0 && paddle_rows == paddle_total * kPaddleValuesBeforeAbsorption
+                              ? kPaddleValuesBeforeAbsorption
+                              : kPaddleValues;
+    if (paddles_attr < 0 || paddle_rows != paddle_total * width)
       throw RecordError("the checkpoint says it has " + std::to_string(paddles_attr) + " paddles, its datasets " +
                         std::to_string(paddle_rows) + " paddle values (damaged file)");
     const auto paddle_count = static_cast<std::size_t>(paddles_attr);
-    std::vector<double> paddles(paddle_count * kPaddleValues);
+    std::vector<double> paddles(paddle_count * width);
     h5::read_prefix(s, "paddles", H5T_NATIVE_DOUBLE, paddles.data(), paddles.size());
     st.paddles.resize(paddle_count);
     for (std::size_t d = 0; d < paddle_count; ++d) {
-      std::size_t j = d * kPaddleValues;
-      for (double* v : paddle_values(st.paddles[d])) *v = paddles[j++];
+      std::size_t j = d * width;
+      std::size_t k = 0;
+      for (double* v : paddle_values(st.paddles[d])) {
+        if (k++ < width) *v = paddles[j++];
+      }
     }
   }
   return c;

@@ -354,6 +354,10 @@ std::span<const Param<PaddleSpec>> paddle_parameters() {
                           .dimension_hint = "a 3D flap is hinged on the floor, its hinge line along y"}),
       param<&P::second_order>({.key = "second_order",
                                .description = "Madsen 1971 second-order correction"}),
+      param<&P::absorption>({.key = "absorption",
+                             .description = "active absorption of the waves coming back to the paddle "
+                                            "(Schaffer & Klopman 2000)",
+                             .applies_to = only(PaddleType::piston)}),
       param<&P::waves, &W::spectrum>({.key = "waves.spectrum", .description = "sea spectrum (regular: wave_height and period)",
                                       .choices = spectrum_names, .selector = true}),
       param<&P::waves, &W::hs>({.key = "waves.hs", .unit = "m", .description = "significant wave height Hm0 (random sea)",

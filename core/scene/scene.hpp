@@ -231,6 +231,7 @@ struct PaddleSpec {
   bool second_order = false; // Madsen 1971 correction
   std::string source_location{};
   WavesSpec waves{};         // an irregular sea (last: {type, x, ...} initialisers stay as they were)
+  bool absorption = false;   // active absorption at the face (Schaffer & Klopman 2000; pistons)
 };
 
 // [[damping_zone]]

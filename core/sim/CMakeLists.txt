@@ -8,6 +8,7 @@ add_library(flotsam_sim STATIC
   compile_bodies_3d.cpp
   compile_ptos.cpp
   compile_waves.cpp
+  paddle_absorption.cpp
   step.cpp
   divergence.cpp
   snapshot.cpp

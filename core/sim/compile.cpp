@@ -7,6 +7,7 @@
 #include "sim/compile_ptos.hpp"
 #include "sim/compile_waves.hpp"
 #include "sim/initial_fields.hpp"
+#include "sim/paddle_absorption.hpp"
 #include "sim/sampling.hpp"
 #include "sim/simulation.hpp"
 #include "sph/tait_eos.hpp"
@@ -185,6 +186,8 @@ Compiled compile(const Scene& scene) {
 
   // Stage list for this scene.
   m.stages = {Stage::neighbour_grid, Stage::fluid_forces, Stage::integrate};
+  compile_absorbers(scene, m, s);
+  if (!m.absorbers.empty()) m.stages.push_back(Stage::absorption);
   if (!m.bodies.empty()) m.stages.push_back(Stage::body_motion);
   for (const DampingZoneSpec& z : scene.damping_zones) m.damping_zones.push_back({z.x[0], z.x[1], z.strength});
   if (!m.damping_zones.empty()) m.stages.push_back(Stage::damping);

@@ -20,6 +20,7 @@ enum class Stage {
   neighbour_grid,    // sort particles by cell, build the cell index
   fluid_forces,      // density rate, pressure, viscosity and diffusion forces
   integrate,         // advance fluid (and boundary densities) in time
+  absorption,        // paddles' active absorption: the elevation at the face, the correction's velocity
   body_motion,       // loads on rigid bodies (fluid, moorings, contact), their motion, their particles
   damping,           // relax velocities in damping zones (wave absorption)
   shifting,          // particle shifting (Lind et al. 2012), when the scene asks for it
@@ -94,6 +95,20 @@ struct Model {
     double strength = 0.0;        // 1/s at the far end
   };
   std::vector<DampingZone> damping_zones;
+  // Paddles with active absorption (sim/paddle_absorption.hpp; none: the
+  // absorption stage is not in the pipeline).
+  struct PaddleAbsorber {
+    std::size_t body = 0;            // the paddle's, in bodies
+    std::size_t drive = 0;           // its State::paddles
+    double face_x = 0.0;             // the face's rest x, m
+    double half_width = 0.0;         // the measuring column's, m
+    double width = 1.0;              // the tank's across (3D), 1 in 2D, m
+    double still_depth = 0.0;        // the water in the column at t = 0, m
+    double g = 9.81;                 // m/s^2
+    double drift_periods = 5.0;      // the drift limiter's time in wave periods
+    std::vector<double> component_wavenumbers;  // [paddle components] k_n, 1/m
+  };
+  std::vector<PaddleAbsorber> absorbers;
   std::vector<GaugeSpec> gauges;     // wave gauges (measured at output times)
   std::vector<ProbeSpec> probes;     // pressure probes, moved off the walls; sensors on them (sim/compile_waves.hpp)
   double still_water_depth = 0.0;    // m: the top of the sampled still water (tank.water_depth rounded

@@ -1,4 +1,4 @@
-// One time step as named stages (design.md): neighbour grid -> fluid forces ->
+// One time step as named stages (design.md): neighbour grid -> [absorption] -> fluid forces ->
 // integrate -> [body motion] -> [shifting] -> removal of particles that left the domain.
 #include <algorithm>
 #include <array>
@@ -6,6 +6,7 @@
 #include <span>
 
 #include "bodies/power_take_off.hpp"
+#include "sim/paddle_absorption.hpp"
 #include "sim/simulation.hpp"
 #include "sph/adami_2012_boundary_pressure.hpp"
 #include "sph/lind_2012_shifting.hpp"
@@ -217,6 +218,7 @@ StepResult FLOTSAM_STEP(const Model& m, State& s, double stop_time) {
   const bool bodies = kOptionalStages && !m.bodies.empty();
   const bool symplectic = m.integrator == IntegratorType::symplectic;
   sort_particles(s, /*memory_read=*/!symplectic);  // Verlet reads the previous step's values
+  if (kOptionalStages && !m.absorbers.empty()) absorb_waves(m, s);  // the paddles' corrections for this step
   fluid_forces(m, s, s.time);
   if (bodies) body_loads(m, s);
   const double dt = time_step(m, s, stop_time);

@@ -1,5 +1,5 @@
-# flotsam_waves: linear wave theory for paddles (dispersion, transfer functions)
-# and the phase-continuous drive of a steered paddle.
+# flotsam_waves: linear wave theory for paddles (dispersion, transfer functions),
+# the phase-continuous drive of a steered paddle and active absorption at a piston.
 add_library(flotsam_waves STATIC
   biesel_1951_wavemaker.cpp
   madsen_1971_second_order.cpp
@@ -7,6 +7,7 @@ add_library(flotsam_waves STATIC
   hasselmann_1973_spectrum.cpp
   wave_components.cpp
   airy_energy_flux.cpp
+  schaffer_klopman_2000_absorption.cpp
 )
 target_include_directories(flotsam_waves PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(flotsam_waves PRIVATE flotsam_warnings)

@@ -92,6 +92,7 @@ PaddleDrive steer_drive(const PaddleDrive& d, double t, double omega, double amp
     PaddleDrive j = steady_drive(omega, amplitude, second);
     j.start = t;
     j.phase = now.phase;
+    j.absorber = d.absorber;
     return j;
   }
   PaddleDrive n;
@@ -107,6 +108,7 @@ PaddleDrive steer_drive(const PaddleDrive& d, double t, double omega, double amp
   n.second_from = now.second;
   n.second_rate = now.second_rate;
   n.second_to = second;
+  n.absorber = d.absorber;  // the correction goes on as it was
   return n;
 }
 

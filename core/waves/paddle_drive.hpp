@@ -15,7 +15,13 @@
 // original law X = r(t) (S/2 sin(omega t) + A2 sin(2 omega t)), bit for bit.
 // The drive lives in the State (it changes while the run goes on) and is
 // checkpointed with it: all of its fields are doubles (record/checkpoint.hpp).
+//
+// A piston with active absorption (`absorption = true`) adds its correction
+// X_c (waves/schaffer_klopman_2000_absorption.hpp) to X; `absorber` holds it
+// (all zero, and nothing added, for a paddle without absorption).
 #pragma once
+
+#include "waves/schaffer_klopman_2000_absorption.hpp"
 
 namespace flotsam {
 
@@ -32,6 +38,7 @@ struct PaddleDrive {
   double second_from = 0.0;      // A2 at t0, m
   double second_rate = 0.0;      // its rate at t0, m/s
   double second_to = 0.0;        // A2 from t0 + D on, m
+  AbsorberState absorber{};      // active absorption's correction (4 doubles)
 };
 
 // The drive's values at time t (s).

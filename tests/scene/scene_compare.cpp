@@ -132,6 +132,7 @@ std::vector<std::string> scene_differences(const Scene& a, const Scene& b) {
     d.field(n + ".waves.focus_x", x.waves.focus_x, y.waves.focus_x);
     d.field(n + ".waves.focus_time", x.waves.focus_time, y.waves.focus_time);
     d.field(n + ".waves.components", x.waves.components, y.waves.components);
+    d.field(n + ".absorption", x.absorption, y.absorption);
   });
 
   d.list("damping_zones", a.damping_zones, b.damping_zones,

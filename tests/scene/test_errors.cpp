@@ -492,6 +492,18 @@ TEST(SceneErrors, WaveMakersAndBeachAlongTheTank) {
     expect_at(e, 11, 1, "paddle[0].hinge_y");
     EXPECT_EQ(e.message, "'hinge_y' does not apply when paddle[0].type = \"piston\" (it is for \"flap\")");
   }
+  {
+    // Active absorption is a piston's: a flap refuses it, at the key.
+    const CaseError e =
+        load_error(with_minimal("[[paddle]]\ntype = \"flap\"\nwave_height = 0.1\nperiod = 1\nabsorption = true\n"));
+    expect_at(e, 12, 1, "paddle[0].absorption");
+    EXPECT_EQ(e.message, "'absorption' does not apply when paddle[0].type = \"flap\" (it is for \"piston\")");
+  }
+  {
+    const CaseError e = load_error(with_minimal("[[paddle]]\nwave_height = 0.1\nperiod = 1\nabsorption = 1\n"));
+    expect_at(e, 11, 14, "paddle[0].absorption");
+    EXPECT_TRUE(contains(e.message, "boolean")) << e.what();
+  }
 }
 
 // A progressive wave spans the tank periodic in x, over still water, below the tank top.

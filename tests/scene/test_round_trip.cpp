@@ -62,7 +62,7 @@ TEST(SceneRoundTrip, ExactNumbersAndEscapedStrings) {
   EXPECT_TRUE(std::signbit(back.fluid.gravity[0]));
 }
 
-// Paddles with an irregular sea (a random one, a focused group) and a regular one.
+// Paddles with an irregular sea (a random one, a focused group) and a regular one (absorbing).
 TEST(SceneRoundTrip, IrregularSeas) {
   const Scene s = load_case_string(test::with_minimal(R"([[paddle]]
 x = 0.2
@@ -75,6 +75,7 @@ waves = { spectrum = "pierson_moskowitz", focused = true, amplitude = 0.04, focu
 x = 0.4
 wave_height = 0.05
 period = 1.2
+absorption = true
 )"), "irregular.toml");
   ASSERT_EQ(s.paddles.size(), 3u);
   EXPECT_EQ(s.paddles[0].waves.spectrum, SeaSpectrum::jonswap);
@@ -83,6 +84,8 @@ period = 1.2
   EXPECT_TRUE(s.paddles[1].waves.focused);
   EXPECT_EQ(s.paddles[1].waves.focus_time, 12.5);
   EXPECT_EQ(s.paddles[2].waves.spectrum, SeaSpectrum::regular);
+  EXPECT_FALSE(s.paddles[0].absorption);  // the default
+  EXPECT_TRUE(s.paddles[2].absorption);
   const std::string saved = save_case(s);
   const Scene back = load_case_string(saved, "saved.toml");
   EXPECT_TRUE(test::same_scene(s, back)) << saved;

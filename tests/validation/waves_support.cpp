@@ -12,7 +12,8 @@
 
 namespace flotsam::validation {
 
-WaveRun run_waves(const std::string& name, const std::vector<std::string>& overrides, const std::string& csv_name) {
+WaveRun run_waves(const std::string& name, const std::vector<std::string>& overrides, const std::string& csv_name,
+                  const std::function<void(double, Compiled&)>& after_sample) {
   Compiled c = load_case(name, overrides);
   const Model& m = c.model;
   WaveRun run;
@@ -66,6 +67,7 @@ WaveRun run_waves(const std::string& name, const std::vector<std::string>& overr
         rec.mooring_fy.push_back(st.mooring_force[1]);
       }
     }
+    if (after_sample) after_sample(t, c);
   });
   std::string header = "time";
   for (const GaugeSpec& g : m.gauges) header += "," + g.name;

@@ -3,6 +3,7 @@
 // its bodies' loads, at every output interval.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,10 @@ struct WaveRun {
 // to build/validation/CSV_NAME (time, one column per gauge). 3D cases (flume
 // sections, periodic in y): the gauges at their (x, y); the bodies in the
 // section's plane, x-z as x-y, the pitch as the angle, loads whole-body (N).
-WaveRun run_waves(const std::string& name, const std::vector<std::string>& overrides, const std::string& csv_name);
+// `after_sample`, if given, is called after each output time's sample with the
+// run (to steer it between steps).
+WaveRun run_waves(const std::string& name, const std::vector<std::string>& overrides, const std::string& csv_name,
+                  const std::function<void(double, Compiled&)>& after_sample = {});
 
 // The flume (cases/regular-waves.toml): at g1 after t = 6 s (the ramp, the
 // front's travel to g1, one period), wave height and period by zero

@@ -1,0 +1,96 @@
+#include "sim/paddle_absorption.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "bodies/body_motion.hpp"
+#include "waves/biesel_1951_wavemaker.hpp"
+
+namespace flotsam {
+
+namespace {
+
+// Where the column's centre stands at time t: a spacing and a half width in
+// front of the face (the column holds water only), from the face's rest x.
+double column_distance(const Model& m, const Model::PaddleAbsorber& a, const State& s, double t) {
+  const BodyModel& body = m.bodies[a.body];
+  BodyState now;
+  paddle_state(body, s.paddles[a.drive], t, now);
+  const double displacement = now.position[0] - body.paddle->rest_position[0];
+  return displacement + m.spacing + a.half_width;
+}
+
+// The paddle's own (target) linear wave at `distance` from its rest face:
+// the drive's regular wave and an irregular sea's components, ramped as the
+// motion is (waves/schaffer_klopman_2000_absorption.hpp).
+double target_elevation(const Model& m, const Model::PaddleAbsorber& a, const State& s, double t, double distance) {
+  const PaddleMotion& p = *m.bodies[a.body].paddle;
+  const DriveValues d = drive_at(s.paddles[a.drive], t);
+  double eta = 0.0;
+  if (d.amplitude != 0.0) {
+    const double k = wavenumber(d.omega, m.still_water_depth, a.g);
+    eta += piston_wave_elevation(d.amplitude, d.phase, k, m.still_water_depth, distance);
+  }
+  for (std::size_t n = 0; n < p.components.size(); ++n) {
+    const StrokeComponent& c = p.components[n];
+    eta += piston_wave_elevation(c.half_stroke, c.omega * t + c.phase, a.component_wavenumbers[n],
+                                 m.still_water_depth, distance);
+  }
+  return paddle_ramp(p.ramp, t).value * eta;
+}
+
+}  // namespace
+
+double column_depth(const Model& m, const State& s, double x, double half_width, double width) {
+  const ParticleArrays& p = s.particles;
+  const double from = x - half_width, to = x + half_width;
+  const double scale = m.particle_mass / (2.0 * half_width * width);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != ParticleKind::fluid || p.x[i] <= from || p.x[i] >= to) continue;
+    const double u = (p.x[i] - x) / half_width;
+    sum += (1.0 + std::cos(std::numbers::pi * u)) / p.density[i];
+  }
+  return scale * sum;
+}
+
+void compile_absorbers(const Scene& scene, Model& m, const State& s) {
+  const double g = std::sqrt(m.gravity[0] * m.gravity[0] + m.gravity[1] * m.gravity[1] + m.gravity[2] * m.gravity[2]);
+  for (std::size_t i = 0; i < scene.paddles.size(); ++i) {
+    if (!scene.paddles[i].absorption) continue;
+    Model::PaddleAbsorber a;
+    a.body = scene.bodies.size() + i;
+    a.drive = m.bodies[a.body].paddle->drive;
+    a.face_x = scene.paddles[i].x;
+    a.half_width = 2.0 * m.spacing;
+    a.width = m.dimension == 3 ? scene.tank.size[1] : 1.0;
+    a.g = g;
+    for (const StrokeComponent& c : m.bodies[a.body].paddle->components)
+      a.component_wavenumbers.push_back(wavenumber(c.omega, m.still_water_depth, g));
+    const double x = a.face_x + column_distance(m, a, s, 0.0);
+    a.still_depth = column_depth(m, s, x, a.half_width, a.width);
+    m.absorbers.push_back(a);
+  }
+}
+
+void absorb_waves(const Model& m, State& s) {
+  const double t = s.time;
+  for (const Model::PaddleAbsorber& a : m.absorbers) {
+    const double distance = column_distance(m, a, s, t);
+    const double x = a.face_x + distance;
+    const double measured = column_depth(m, s, x, a.half_width, a.width) - a.still_depth;
+    const double reflected = measured - target_elevation(m, a, s, t, distance);
+    // The gain and the delay at the drive's frequency (an irregular sea's: its peak)
+    const double omega = drive_at(s.paddles[a.drive], t).omega;
+    if (!(omega > 0.0)) continue;
+    const double k = wavenumber(omega, m.still_water_depth, a.g);
+    AbsorberSettings settings;
+    settings.gain = piston_absorption_gain(omega, m.still_water_depth, a.g);
+    settings.delay = distance * k / omega;
+    settings.drift_time = a.drift_periods * 2.0 * std::numbers::pi / omega;
+    PaddleDrive& drive = s.paddles[a.drive];
+    drive.absorber = update_absorber(drive.absorber, settings, reflected, t);
+  }
+}
+
+}  // namespace flotsam

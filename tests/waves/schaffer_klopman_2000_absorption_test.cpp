@@ -1,0 +1,71 @@
+// Active absorption's law at a piston (waves/schaffer_klopman_2000_absorption.hpp):
+// the correction velocity against U_c = -(omega / F(kh)) eta_R, its shallow-
+// water limit -sqrt(g/h) eta_R, the target wave's phase, and one update's
+// integration, low-pass and drift limiter against their closed forms.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "waves/biesel_1951_wavemaker.hpp"
+#include "waves/schaffer_klopman_2000_absorption.hpp"
+
+namespace flotsam {
+namespace {
+
+constexpr double kG = 9.81;
+
+TEST(ActiveAbsorption, GainIsOmegaOverTheTransferFunction) {
+  const double depth = 1.0, omega = 2 * std::numbers::pi / 2.0;
+  const double kh = wavenumber(omega, depth, kG) * depth;
+  const double gain = piston_absorption_gain(omega, depth, kG);
+  EXPECT_NEAR(gain, omega / piston_height_over_stroke(kh), 1e-12);
+  // A crest coming back (eta_R > 0) draws the piston back (away from the water), in proportion
+  EXPECT_NEAR(piston_absorption_velocity(0.01, gain), -0.01 * gain, 1e-15);
+  EXPECT_NEAR(piston_absorption_velocity(-0.02, gain), 0.02 * gain, 1e-15);
+}
+
+TEST(ActiveAbsorption, ShallowWaterLimitIsSqrtGOverH) {
+  // kh = 0.02: F -> kh, omega / (kh) = c / h = sqrt(g / h) to O(kh^2)
+  const double depth = 0.5, omega = 0.02 * std::sqrt(kG / depth);
+  EXPECT_NEAR(piston_absorption_gain(omega, depth, kG), std::sqrt(kG / depth), 1e-3 * std::sqrt(kG / depth));
+}
+
+TEST(ActiveAbsorption, TargetWaveIsInPhaseWithThePistonVelocity) {
+  // X = S/2 sin(phi): eta = F S/2 cos(phi - k d); at the face gain * eta = dX/dt / (d phi / dt) * omega
+  const double depth = 1.0, omega = 3.0, half = 0.05;
+  const double k = wavenumber(omega, depth, kG);
+  const double gain = piston_absorption_gain(omega, depth, kG);
+  for (const double phase : {0.0, 0.7, 2.0, 4.5}) {
+    const double eta = piston_wave_elevation(half, phase, k, depth, 0.0);
+    EXPECT_NEAR(gain * eta, omega * half * std::cos(phase), 1e-12);  // the paddle velocity makes its own wave
+    // A quarter wavelength out the wave lags by pi / 2
+    EXPECT_NEAR(piston_wave_elevation(half, phase, k, depth, 0.5 * std::numbers::pi / k),
+                piston_height_over_stroke(k * depth) * half * std::sin(phase), 1e-12);
+  }
+}
+
+TEST(ActiveAbsorption, UpdateIntegratesFiltersAndLimitsDrift) {
+  const AbsorberState before{.time = 1.0, .offset = 0.002, .velocity = -0.01, .elevation = 0.004};
+  const double t = 1.05, eta = 0.01;
+  // No low-pass, no limiter: X_c integrated at the held velocity, U = -gain eta
+  const AbsorberSettings plain{.gain = 4.0, .delay = 0.0, .drift_time = 0.0};
+  const AbsorberState a = update_absorber(before, plain, eta, t);
+  EXPECT_DOUBLE_EQ(a.time, t);
+  EXPECT_NEAR(a.offset, 0.002 - 0.01 * 0.05, 1e-15);
+  EXPECT_NEAR(a.elevation, eta, 1e-15);
+  EXPECT_NEAR(a.velocity, -4.0 * eta, 1e-15);
+  EXPECT_NEAR(absorber_offset(a, t + 0.1), a.offset + a.velocity * 0.1, 1e-15);
+  // Low-pass of time constant tau: e = e0 + (eta - e0)(1 - exp(-dt / tau)); limiter: -X_c / tau_drift
+  const AbsorberSettings full{.gain = 4.0, .delay = 0.02, .drift_time = 10.0};
+  const AbsorberState b = update_absorber(before, full, eta, t);
+  const double e = 0.004 + (eta - 0.004) * (1 - std::exp(-0.05 / 0.02));
+  EXPECT_NEAR(b.elevation, e, 1e-15);
+  EXPECT_NEAR(b.velocity, -4.0 * e - b.offset / 10.0, 1e-15);
+  // The limiter alone brings an offset back: with eta_R = 0 the velocity is towards 0
+  const AbsorberState rest{.time = 0.0, .offset = 0.01, .velocity = 0.0, .elevation = 0.0};
+  EXPECT_LT(update_absorber(rest, full, 0.0, 0.01).velocity, 0.0);
+}
+
+}  // namespace
+}  // namespace flotsam
