@@ -22,19 +22,19 @@ double column_distance(const Model& m, const Model::PaddleAbsorber& a, const Sta
 
 // The paddle's own (target) linear wave at `distance` from its rest face:
 // the drive's regular wave and an irregular sea's components, ramped as the
-// motion is (waves/schaffer_klopman_2000_absorption.hpp).
+// motion is, their amplitudes taken as they are at t (a ramp or a steering
+// glide's rates left out: adding their (F / omega) r' X to the target, as if
+// each were a wave of the drive's frequency, made the validation's residual
+// 15.1% of H instead of 10.8%) (waves/schaffer_klopman_2000_absorption.hpp).
 double target_elevation(const Model& m, const Model::PaddleAbsorber& a, const State& s, double t, double distance) {
   const PaddleMotion& p = *m.bodies[a.body].paddle;
   const DriveValues d = drive_at(s.paddles[a.drive], t);
+  const double h = m.still_water_depth;
   double eta = 0.0;
-  if (d.amplitude != 0.0) {
-    const double k = wavenumber(d.omega, m.still_water_depth, a.g);
-    eta += piston_wave_elevation(d.amplitude, d.phase, k, m.still_water_depth, distance);
-  }
+  if (d.amplitude != 0.0) eta += piston_wave_elevation(d.amplitude, d.phase, wavenumber(d.omega, h, a.g), h, distance);
   for (std::size_t n = 0; n < p.components.size(); ++n) {
     const StrokeComponent& c = p.components[n];
-    eta += piston_wave_elevation(c.half_stroke, c.omega * t + c.phase, a.component_wavenumbers[n],
-                                 m.still_water_depth, distance);
+    eta += piston_wave_elevation(c.half_stroke, c.omega * t + c.phase, a.component_wavenumbers[n], h, distance);
   }
   return paddle_ramp(p.ramp, t).value * eta;
 }
@@ -44,12 +44,15 @@ double target_elevation(const Model& m, const Model::PaddleAbsorber& a, const St
 double column_depth(const Model& m, const State& s, double x, double half_width, double width) {
   const ParticleArrays& p = s.particles;
   const double from = x - half_width, to = x + half_width;
-  const double scale = m.particle_mass / (2.0 * half_width * width);
+  // Each particle's rest volume m / rho0 (the lattice's): a count, blind to
+  // the density's acoustic noise (with m / rho_i a 1% density swing in 0.5 m
+  // of water read as 5 mm of elevation, and the paddle chased it)
+  const double scale = m.particle_mass / (m.rest_density * 2.0 * half_width * width);
   double sum = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != ParticleKind::fluid || p.x[i] <= from || p.x[i] >= to) continue;
     const double u = (p.x[i] - x) / half_width;
-    sum += (1.0 + std::cos(std::numbers::pi * u)) / p.density[i];
+    sum += 1.0 + std::cos(std::numbers::pi * u);
   }
   return scale * sum;
 }
@@ -79,14 +82,20 @@ void absorb_waves(const Model& m, State& s) {
     const double distance = column_distance(m, a, s, t);
     const double x = a.face_x + distance;
     const double measured = column_depth(m, s, x, a.half_width, a.width) - a.still_depth;
-    const double reflected = measured - target_elevation(m, a, s, t, distance);
     // The gain and the delay at the drive's frequency (an irregular sea's: its peak)
     const double omega = drive_at(s.paddles[a.drive], t).omega;
     if (!(omega > 0.0)) continue;
+    // Less the paddle's own wave and the evanescent modes of its whole
+    // displacement (target and correction) at the column, from its face
+    const double from_face = m.spacing + a.half_width;
+    const double reflected = measured - target_elevation(m, a, s, t, distance) -
+                             piston_evanescent_elevation(distance - from_face, omega, m.still_water_depth, a.g,
+                                                         from_face);
     const double k = wavenumber(omega, m.still_water_depth, a.g);
     AbsorberSettings settings;
-    settings.gain = piston_absorption_gain(omega, m.still_water_depth, a.g);
     settings.delay = distance * k / omega;
+    // The low-pass's own attenuation at omega, 1 / sqrt(1 + (omega delay)^2), made up in the gain
+    settings.gain = piston_absorption_gain(omega, m.still_water_depth, a.g) * std::hypot(1.0, omega * settings.delay);
     settings.drift_time = a.drift_periods * 2.0 * std::numbers::pi / omega;
     PaddleDrive& drive = s.paddles[a.drive];
     drive.absorber = update_absorber(drive.absorber, settings, reflected, t);

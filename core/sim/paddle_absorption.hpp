@@ -2,8 +2,9 @@
 // waves/schaffer_klopman_2000_absorption.hpp). Each step, before the fluid
 // forces, the elevation eta_m is measured in a thin column of water just in
 // front of the paddle's face (a smooth weighted sum of the fluid particles'
-// volumes over the column, per metre of tank width), the paddle's own linear
-// wave there is taken off, and the remainder, the wave coming back, sets the
+// rest volumes over the column, per metre of tank width), the paddle's own
+// linear wave and evanescent modes there are taken off, and the remainder,
+// the wave coming back, sets the
 // paddle's correction velocity for the step (State::paddles[i].absorber).
 #pragma once
 
@@ -19,7 +20,7 @@ namespace flotsam {
 void compile_absorbers(const Scene& scene, Model& m, const State& s);
 
 // The water depth (m) in the column centred at x of half width w: sum over
-// the fluid of (m_i / rho_i) phi(x_i - x) / width, phi(u) = (1 + cos(pi u / w)) / (2 w)
+// the fluid of (m / rho0) phi(x_i - x) / width, phi(u) = (1 + cos(pi u / w)) / (2 w)
 // for |u| < w (its integral is 1), width the tank's across (1 in 2D).
 double column_depth(const Model& m, const State& s, double x, double half_width, double width);
 

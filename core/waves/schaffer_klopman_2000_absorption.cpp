@@ -1,6 +1,7 @@
 #include "waves/schaffer_klopman_2000_absorption.hpp"
 
 #include <cmath>
+#include <numbers>
 
 #include "waves/biesel_1951_wavemaker.hpp"
 
@@ -15,6 +16,24 @@ double piston_absorption_velocity(double reflected_elevation, double gain) { ret
 
 double piston_wave_elevation(double half_stroke, double phase, double wavenumber, double depth, double distance) {
   return piston_height_over_stroke(wavenumber * depth) * half_stroke * std::cos(phase - wavenumber * distance);
+}
+
+double piston_evanescent_elevation(double displacement, double omega, double depth, double g, double distance,
+                                   int modes) {
+  const double a = omega * omega * depth / g;  // y tan y = -a, y = k_n h
+  double sum = 0.0;
+  for (int n = 1; n <= modes; ++n) {
+    // Bisection on ((n - 1/2) pi, n pi), where y tan y rises from -inf to 0
+    double lo = (n - 0.5) * std::numbers::pi, hi = n * std::numbers::pi;
+    for (int i = 0; i < 60; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (mid * std::tan(mid) + a < 0.0 ? lo : hi) = mid;
+    }
+    const double y = 0.5 * (lo + hi);
+    const double sy = std::sin(y);
+    sum += 4.0 * sy * sy / (2.0 * y + std::sin(2.0 * y)) * std::exp(-y * distance / depth);
+  }
+  return displacement * sum;
 }
 
 AbsorberState update_absorber(const AbsorberState& state, const AbsorberSettings& settings, double reflected_elevation,

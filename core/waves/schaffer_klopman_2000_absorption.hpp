@@ -18,7 +18,9 @@
 // column must hold water only); the reflected wave passes there d / c before
 // it reaches the face, so eta_R is delayed by a first-order low-pass of time
 // constant d / c (the phase lag omega d / c = k d the column leads by, to
-// first order). The correction velocity, held over each step, is integrated
+// first order; the gain makes up its attenuation at omega), and the paddle's
+// own evanescent modes at the column are taken off with its own wave.
+// The correction velocity, held over each step, is integrated
 // to a displacement X_c; a drift limiter pulls X_c back to 0 over a time
 // tau_drift (dX_c/dt = U_c - X_c / tau_drift), so a bias in eta_m (the water
 // level as sampled, a slow set-down) cannot walk the paddle away.
@@ -38,6 +40,16 @@ double piston_absorption_velocity(double reflected_elevation, double gain);
 // phase with its velocity, eta = F(kh) half_stroke cos(phase - k distance)
 // (Dean & Dalrymple 1991, sec. 6.3; the evanescent modes left out).
 double piston_wave_elevation(double half_stroke, double phase, double wavenumber, double depth, double distance);
+
+// The elevation (m) of a piston's evanescent (standing) modes at `distance`
+// (m) from its face when it is displaced by X (m) at frequency omega (the
+// wavemaker solution's modes n >= 1, Dean & Dalrymple 1991, sec. 6.3): in
+// phase with the displacement,
+//   eta = X sum_n 4 sin^2(k_n h) / (2 k_n h + sin 2 k_n h) exp(-k_n distance),
+// k_n the roots of omega^2 = -g k_n tan(k_n h), k_n h in ((n - 1/2) pi, n pi);
+// the first `modes` of them.
+double piston_evanescent_elevation(double displacement, double omega, double depth, double g, double distance,
+                                   int modes = 8);
 
 // The absorber's memory between updates (all in PaddleDrive, checkpointed).
 struct AbsorberState {

@@ -502,7 +502,7 @@ TEST(SceneErrors, WaveMakersAndBeachAlongTheTank) {
   {
     const CaseError e = load_error(with_minimal("[[paddle]]\nwave_height = 0.1\nperiod = 1\nabsorption = 1\n"));
     expect_at(e, 11, 14, "paddle[0].absorption");
-    EXPECT_TRUE(contains(e.message, "boolean")) << e.what();
+    EXPECT_EQ(e.message, "expected true or false, got an integer");
   }
 }
 

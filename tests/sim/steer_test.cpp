@@ -10,25 +10,12 @@
 
 #include "sim/simulation.hpp"
 #include "sim/steer.hpp"
+#include "test_scenes.hpp"
 
 namespace flotsam {
 namespace {
 
-// Still water 0.4 m deep in a 2.0 x 0.8 m tank at dx = 0.04, a piston at x = 0.2
-Scene paddle_tank(double height = 0.03, double period = 1.0) {
-  Scene s;
-  s.case_settings.end_time = 10.0;
-  s.fluid.spacing = 0.04;
-  s.tank.size = {2.0, 0.8};
-  s.tank.water_depth = 0.4;
-  PaddleSpec p;
-  p.x = 0.2;
-  p.wave_height = height;
-  p.period = period;
-  p.ramp = 0.3;
-  s.paddles.push_back(p);
-  return s;
-}
+using test::paddle_tank;
 
 // Steps to time t, the paddle's x velocity after each step
 std::vector<double> run_to(Compiled& c, double t) {

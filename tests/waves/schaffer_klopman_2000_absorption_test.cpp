@@ -1,6 +1,7 @@
 // Active absorption's law at a piston (waves/schaffer_klopman_2000_absorption.hpp):
 // the correction velocity against U_c = -(omega / F(kh)) eta_R, its shallow-
-// water limit -sqrt(g/h) eta_R, the target wave's phase, and one update's
+// water limit -sqrt(g/h) eta_R, the target wave's phase, the evanescent
+// modes' decay, and one update's
 // integration, low-pass and drift limiter against their closed forms.
 #include <gtest/gtest.h>
 
@@ -43,6 +44,20 @@ TEST(ActiveAbsorption, TargetWaveIsInPhaseWithThePistonVelocity) {
     EXPECT_NEAR(piston_wave_elevation(half, phase, k, depth, 0.5 * std::numbers::pi / k),
                 piston_height_over_stroke(k * depth) * half * std::sin(phase), 1e-12);
   }
+}
+
+TEST(ActiveAbsorption, EvanescentModesFollowTheDisplacementAndDecay) {
+  const double depth = 0.5, omega = 2 * std::numbers::pi / 1.5;
+  const double near = piston_evanescent_elevation(0.01, omega, depth, kG, 0.1);
+  EXPECT_GT(near, 0.0);  // water piles up in front of a piston pushed forward
+  EXPECT_NEAR(piston_evanescent_elevation(-0.02, omega, depth, kG, 0.1), -2 * near, 1e-15);
+  // Far out only the first mode is left: its decay rate y1 / h solves y tan y = -omega^2 h / g
+  const double e4 = piston_evanescent_elevation(1.0, omega, depth, kG, 4 * depth);
+  const double e5 = piston_evanescent_elevation(1.0, omega, depth, kG, 5 * depth);
+  const double y1 = std::log(e4 / e5);
+  EXPECT_GT(y1, 0.5 * std::numbers::pi);
+  EXPECT_LT(y1, std::numbers::pi);
+  EXPECT_NEAR(y1 * std::tan(y1), -omega * omega * depth / kG, 1e-4);  // mode 2: e^-13 of it
 }
 
 TEST(ActiveAbsorption, UpdateIntegratesFiltersAndLimitsDrift) {
