@@ -12,6 +12,7 @@ constexpr std::string_view kernel_names[] = {"wendland", "cubic"};
 constexpr std::string_view lattice_names[] = {"hexagonal", "square"};
 constexpr std::string_view viscosity_names[] = {"artificial", "laminar_sps"};
 constexpr std::string_view diffusion_names[] = {"fourtakas", "molteni", "none", "antuono"};
+constexpr std::string_view scheme_names[] = {"classic", "riemann"};
 constexpr std::string_view integrator_names[] = {"symplectic", "verlet"};
 constexpr std::string_view shifting_names[] = {"none", "fickian", "sun_2017"};
 constexpr std::string_view wall_names[] = {"dynamic", "adami_2012"};
@@ -81,6 +82,11 @@ std::span<const Param<FluidSettings>> fluid_parameters() {
           {.key = "background_pressure", .unit = "Pa",
            .description = "pressure added to the equation of state (0 with a free surface)",
            .range = non_negative()}),
+      param<&F::scheme>({.key = "scheme",
+                         .description = "pair terms of continuity and momentum: classic, or riemann (Zhang, Hu & "
+                                        "Adams 2017, a Riemann solver with a low-dissipation limiter; needs "
+                                        "density_diffusion.model = \"none\")",
+                         .choices = scheme_names}),
       param<&F::viscosity, &V::model>({.key = "viscosity.model", .description = "viscosity model",
                                        .choices = viscosity_names, .selector = true}),
       param<&F::viscosity, &V::alpha>(

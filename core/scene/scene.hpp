@@ -29,6 +29,7 @@ enum class KernelType { wendland, cubic };
 enum class LatticeType { hexagonal, square };
 enum class ViscosityModel { artificial, laminar_sps };
 enum class DiffusionModel { fourtakas, molteni, none, antuono };
+enum class PressureScheme { classic, riemann };  // riemann: Zhang, Hu & Adams 2017 (sph/zhang_hu_adams_2017.hpp)
 enum class IntegratorType { symplectic, verlet };
 enum class ShiftingModel { none, fickian, sun_2017 };
 enum class WallModel { dynamic, adami_2012 };
@@ -89,6 +90,11 @@ struct FluidSettings {
   double smoothing = 1.3;      // h / spacing
   double sound_speed = 0.0;    // c0, m/s; 0 = automatic (10 x largest expected speed)
   double background_pressure = 0.0;  // p_b added to the EOS, Pa (for flows without a free surface)
+  // The pair terms of continuity and momentum: classic (Monaghan's symmetric
+  // pressure term, plus the viscosity and density diffusion below) or riemann
+  // (Zhang, Hu & Adams 2017: a pairwise Riemann solver with a low-dissipation
+  // limiter; needs density_diffusion.model = "none").
+  PressureScheme scheme = PressureScheme::classic;
   ViscositySettings viscosity;
   DensityDiffusionSettings density_diffusion;
   ShiftingSettings shifting;

@@ -545,6 +545,16 @@ struct Checker {
     }
   }
 
+  // The Riemann scheme (Zhang, Hu & Adams 2017) carries the continuity's
+  // dissipation in its star velocity U*: a density diffusion term on top would
+  // count it twice. The artificial viscosity may stay (alpha = 0 turns it off).
+  void fluid_scheme() const {
+    if (s.fluid.scheme == PressureScheme::riemann && s.fluid.density_diffusion.model != DiffusionModel::none) {
+      fail("fluid.scheme", "scheme = \"riemann\" brings its own dissipation (the Riemann solver's star state, "
+                           "Zhang, Hu & Adams 2017): set density_diffusion = { model = \"none\" }");
+    }
+  }
+
   // The [reference] measure needs its case (core/measure; flotsam bench).
   void reference() const {
     if (!s.reference) return;
@@ -580,6 +590,7 @@ struct Checker {
 void validate_scene(const Scene& scene, const LoadContext& ctx) {
   const Checker check{scene, ctx};
   check.tank_and_water();
+  check.fluid_scheme();
   check.bodies();
   check.moorings();
   check.ptos();

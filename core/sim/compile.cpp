@@ -150,7 +150,7 @@ Compiled compile(const Scene& scene) {
                             static_cast<Real>(m.kinematic_viscosity), static_cast<Real>(m.diffusion_delta),
                             {static_cast<Real>(m.gravity[0]), static_cast<Real>(m.gravity[1]),
                              static_cast<Real>(m.gravity[2])},
-                            m.dimension};
+                            m.dimension, scene.fluid.scheme};
 
   // Initial density (hydrostatic) and analytic initial flows.
   const TaitEos eos{static_cast<Real>(m.rest_density), static_cast<Real>(m.eos_stiffness),

@@ -4,7 +4,8 @@
 // each particle sums its own neighbours in a fixed order, so the result does
 // not depend on the thread count. Specialised at compile time over kernel,
 // viscosity model and diffusion model, so the loop has no branch for a method
-// the scene does not use.
+// the scene does not use, and over the pressure scheme (classic or the
+// Riemann solver of Zhang, Hu & Adams 2017).
 #pragma once
 
 #include <array>
@@ -34,6 +35,7 @@ struct FluidParameters {
   Real delta = 0;              // density diffusion, -
   std::array<Real, 3> gravity{0, 0, 0};  // m/s^2 (the third component 3D only)
   int dimension = 2;           // 2 (x, y; y up) or 3 (x, y, z; z up)
+  PressureScheme scheme = PressureScheme::classic;  // riemann: sph/zhang_hu_adams_2017.hpp
 };
 
 // Outputs and scratch of the interaction, [n] in the particles' current order.

@@ -21,6 +21,7 @@
 #include "sph/monaghan_1992_viscosity.hpp"
 #include "sph/monaghan_lattanzio_1985.hpp"
 #include "sph/wendland_1995.hpp"
+#include "sph/zhang_hu_adams_2017.hpp"
 
 #ifndef FLOTSAM_FLOAT_PAIRS
 #define FLOTSAM_FLOAT_PAIRS 0
@@ -145,6 +146,7 @@ struct Lanes {
   static constexpr int n = kLanes<T>;
   static constexpr int nz = D == 3 ? n : 1;
   alignas(64) T x[n], y[n], vx[n], vy[n], rho[n], pr[n], fluid[n];
+  alignas(64) T p[n];  // pressure (riemann only), Pa
   alignas(64) T z[nz], vz[nz];
   alignas(64) T txx[n], txy[n], tyy[n];  // T / rho (laminar_sps only)
   alignas(64) T txz[nz], tyz[nz], tzz[nz];  // 3D
@@ -162,6 +164,7 @@ struct PairConstants {
   T h, support2, min_r2, eta2, mass, alpha_c0_h, four_nu_mass, two_delta_h_c0;
   T rho0_over_c0sq, compress_a1, compress_a2, inv_rho0, excess_shift;  // Fourtakas (fourtakas_2019.hpp)
   T gx, gy, gz, rho_base;
+  T c0, eta;  // speed of sound and limiter coefficient (riemann only; zhang_hu_adams_2017.hpp)
 };
 
 // The neighbour fields the pair loop reads, [n] in sorted order: the
@@ -169,6 +172,7 @@ struct PairConstants {
 template <class T>
 struct PairFields {
   const T *x, *y, *z, *vx, *vy, *vz, *rho, *pterm, *vol, *fluid;  // z, vz: 3D only
+  const T *p;  // pressure (riemann only)
   const T *t[6];  // T / rho (laminar_sps only): xx, xy, yy (2D); xx, xy, xz, yy, yz, zz (3D)
   const T *gr[3];  // renormalised density gradient, x, y (, z) (antuono only)
 };
@@ -196,7 +200,11 @@ struct PairFields {
 // water in reach (cases/bench/dam-break-3d-dualsphysics.toml: 92k of 133k).
 // kBoundaryLanes is a template parameter, not a run-time flag, so that the
 // loop of a block with fluid lanes is compiled exactly as without the skip.
-template <int D, class T, class Kernel, ViscosityModel kViscosity, DiffusionModel kDiffusion, bool kBoundaryLanes>
+// kScheme riemann replaces the continuity and pressure terms by those of
+// Zhang, Hu & Adams 2017 (zhang_hu_adams_2017.hpp); classic compiles the loop
+// as it was before the scheme existed.
+template <int D, class T, class Kernel, ViscosityModel kViscosity, DiffusionModel kDiffusion, PressureScheme kScheme,
+          bool kBoundaryLanes>
 FLOTSAM_VECTOR_CLONES void pair_run(const PairConstants<T>& c, const Kernel& kernel, const PairFields<T>& f,
                                     std::uint32_t b, std::uint32_t e, T sx, T sy, T sz, Lanes<T, D>& L) {
   constexpr bool k3 = D == 3;
@@ -213,6 +221,9 @@ FLOTSAM_VECTOR_CLONES void pair_run(const PairConstants<T>& c, const Kernel& ker
     T zj = 0, vzj = 0;
     if constexpr (k3) { zj = f.z[j] + sz; vzj = f.vz[j]; }
     const T rhoj = f.rho[j], prj = f.pterm[j], volj = f.vol[j], fj = f.fluid[j];
+    constexpr bool kRiemann = kScheme == PressureScheme::riemann;
+    T pj = 0;  // the neighbour's pressure (riemann)
+    if constexpr (kRiemann) pj = f.p[j];
     T grxj = 0, gryj = 0, grzj = 0;  // the neighbour's renormalised density gradient (antuono)
     if constexpr (kDiffusion == DiffusionModel::antuono) {
       grxj = f.gr[0][j]; gryj = f.gr[1][j];
@@ -247,9 +258,29 @@ FLOTSAM_VECTOR_CLONES void pair_run(const PairConstants<T>& c, const Kernel& ker
       if constexpr (k3) v_dot_r += dvz * dz;
       const T inv_r2_eta2 = T(1) / (r2 + eta2);
 
-      // Continuity: d rho_i/dt = sum_j m_j v_ij . grad_i W_ij (Monaghan 1992).
-      const T continuity = mass * F * v_dot_r;
-      L.dr[l] += pair ? continuity : T(0);
+      // Zhang, Hu & Adams 2017: the pair's Riemann problem along e = -r_ij/r
+      // (zhang_hu_adams_2017.hpp): du = U_L - U_R (doubled by the mirrored
+      // velocity of a boundary partner), dp = p_L - p_R.
+      T riemann_coef = 0;  // -2 p* / (rho_i rho_j) (riemann)
+      if constexpr (kRiemann) {
+        const T rho_i = c.rho_base + L.rho[l], rho_j = c.rho_base + rhoj;
+        const T rho_bar = T(0.5) * (rho_i + rho_j);
+        const T r = std::sqrt(r2 < min_r2 ? min_r2 : r2);
+        const T mirror = T(2) - L.fluid[l] * fj;
+        const T du = -mirror * v_dot_r / r;
+        const T dp = L.p[l] - pj;
+        // d rho_i/dt = 2 rho_i sum_j V_j (U_L - U*) e . grad_i W_ij, e . grad_i W_ij = -F r
+        const T relative = zhang_hu_adams_2017_relative_velocity(du, dp, rho_bar, c.c0);
+        const T continuity = T(2) * rho_i * volj * relative * -F * r;
+        L.dr[l] += pair ? continuity : T(0);
+        const T beta = zhang_hu_adams_2017_beta(du, c.eta, c.c0);
+        const T p_star = zhang_hu_adams_2017_pressure(L.p[l], pj, rho_bar, du, beta);
+        riemann_coef = T(-2) * p_star / (rho_i * rho_j);
+      } else {
+        // Continuity: d rho_i/dt = sum_j m_j v_ij . grad_i W_ij (Monaghan 1992).
+        const T continuity = mass * F * v_dot_r;
+        L.dr[l] += pair ? continuity : T(0);
+      }
       // Density diffusion between fluid particles.
       if constexpr (kDiffusion == DiffusionModel::antuono) {
         T grad_dot_r = (L.grx[l] + grxj) * dx + (L.gry[l] + gryj) * dy;  // (<grad rho>_i + <grad rho>_j) . r_ij
@@ -268,7 +299,9 @@ FLOTSAM_VECTOR_CLONES void pair_run(const PairConstants<T>& c, const Kernel& ker
       }
       // Momentum: pressure (Monaghan 1992 symmetric form) and viscosity. Wall
       // lanes compute these too; their sums are dropped.
-      T coef = -(L.pr[l] + prj);
+      // Riemann: d v_i/dt = -2 sum_j m_j p* / (rho_i rho_j) grad_i W_ij.
+      T coef = riemann_coef;
+      if constexpr (!kRiemann) coef = -(L.pr[l] + prj);
       const T visc = std::abs(h * v_dot_r * inv_r2_eta2);
       const T visc_pair = pair ? visc : T(0);
       L.visc[l] = L.visc[l] < visc_pair ? visc_pair : L.visc[l];
@@ -305,7 +338,7 @@ FLOTSAM_VECTOR_CLONES void pair_run(const PairConstants<T>& c, const Kernel& ker
   }
 }
 
-template <int D, class T, class Kernel, ViscosityModel kViscosity, DiffusionModel kDiffusion>
+template <int D, class T, class Kernel, ViscosityModel kViscosity, DiffusionModel kDiffusion, PressureScheme kScheme>
 void interact(const FluidParameters& prm, const ParticleArrays& P, const NeighbourGrid& grid,
               FluidRates& out) {
   constexpr bool k3 = D == 3;
@@ -333,7 +366,9 @@ void interact(const FluidParameters& prm, const ParticleArrays& P, const Neighbo
                         T(prm.gravity[0]),
                         T(prm.gravity[1]),
                         T(k3 ? prm.gravity[2] : Real(0)),
-                        T(rho_base)};
+                        T(rho_base),
+                        T(prm.sound_speed),
+                        T(kZhangHuAdamsEta)};
   const Real* rho = P.density.data(); const Real* p = P.pressure.data();
   const ParticleKind* kind = P.kind.data();
   // delta-SPH: the renormalised density gradients, a pre-pass over the
@@ -401,7 +436,7 @@ void interact(const FluidParameters& prm, const ParticleArrays& P, const Neighbo
     }
   } else {
     f.x = P.x.data(); f.y = P.y.data(); f.vx = P.vx.data(); f.vy = P.vy.data(); f.rho = rho;
-    f.pterm = pterm; f.vol = vol; f.fluid = fluid;
+    f.pterm = pterm; f.vol = vol; f.fluid = fluid; f.p = p;
     if constexpr (k3) { f.z = P.z.data(); f.vz = P.vz.data(); }
     for (int k = 0; k < kStress; ++k) f.t[k] = sps_rows[k];
     if constexpr (kAntuono) {
@@ -428,6 +463,7 @@ void interact(const FluidParameters& prm, const ParticleArrays& P, const Neighbo
       L.y[l] = f.y[i]; L.vx[l] = f.vx[i]; L.vy[l] = f.vy[i];
       if constexpr (k3) { L.z[l] = f.z[i]; L.vz[l] = f.vz[i]; L.az[l] = 0; }
       L.rho[l] = f.rho[i]; L.pr[l] = f.pterm[i]; L.fluid[l] = f.fluid[i];
+      if constexpr (kScheme == PressureScheme::riemann) L.p[l] = f.p[i];
       if constexpr (kLaminar && k3) {
         L.txx[l] = f.t[0][i]; L.txy[l] = f.t[1][i]; L.txz[l] = f.t[2][i];
         L.tyy[l] = f.t[3][i]; L.tyz[l] = f.t[4][i]; L.tzz[l] = f.t[5][i];
@@ -449,10 +485,10 @@ void interact(const FluidParameters& prm, const ParticleArrays& P, const Neighbo
     for_each_neighbour_run<D>(grid, grid.cell_of[first], grid.cell_of[end - 1],
                               [&](std::uint32_t b, std::uint32_t e, Real sx, Real sy, Real sz) {
                                 if (boundary_lanes)
-                                  pair_run<D, T, Kernel, kViscosity, kDiffusion, true>(c, kernel, f, b, e, T(sx),
+                                  pair_run<D, T, Kernel, kViscosity, kDiffusion, kScheme, true>(c, kernel, f, b, e, T(sx),
                                                                                        T(sy), T(sz), L);
                                 else
-                                  pair_run<D, T, Kernel, kViscosity, kDiffusion, false>(c, kernel, f, b, e, T(sx),
+                                  pair_run<D, T, Kernel, kViscosity, kDiffusion, kScheme, false>(c, kernel, f, b, e, T(sx),
                                                                                         T(sy), T(sz), L);
                               });
     for (int l = 0; l < count; ++l) {
@@ -486,11 +522,21 @@ void interact(const FluidParameters& prm, const ParticleArrays& P, const Neighbo
 template <int D, class T, class Kernel, ViscosityModel kViscosity>
 void dispatch_diffusion(const FluidParameters& prm, const ParticleArrays& P, const NeighbourGrid& g,
                         FluidRates& out) {
+  constexpr PressureScheme kClassic = PressureScheme::classic;
+  // The Riemann scheme: double pairs and no density diffusion only (its U*
+  // carries the continuity's dissipation; scene/validate.cpp refuses others).
+  if constexpr (std::is_same_v<T, Real>) {
+    if (prm.scheme == PressureScheme::riemann)
+      return interact<D, T, Kernel, kViscosity, DiffusionModel::none, PressureScheme::riemann>(prm, P, g, out);
+  }
   switch (prm.diffusion) {
-    case DiffusionModel::fourtakas: return interact<D, T, Kernel, kViscosity, DiffusionModel::fourtakas>(prm, P, g, out);
-    case DiffusionModel::molteni: return interact<D, T, Kernel, kViscosity, DiffusionModel::molteni>(prm, P, g, out);
-    case DiffusionModel::none: return interact<D, T, Kernel, kViscosity, DiffusionModel::none>(prm, P, g, out);
-    case DiffusionModel::antuono: return interact<D, T, Kernel, kViscosity, DiffusionModel::antuono>(prm, P, g, out);
+    case DiffusionModel::fourtakas:
+      return interact<D, T, Kernel, kViscosity, DiffusionModel::fourtakas, kClassic>(prm, P, g, out);
+    case DiffusionModel::molteni:
+      return interact<D, T, Kernel, kViscosity, DiffusionModel::molteni, kClassic>(prm, P, g, out);
+    case DiffusionModel::none: return interact<D, T, Kernel, kViscosity, DiffusionModel::none, kClassic>(prm, P, g, out);
+    case DiffusionModel::antuono:
+      return interact<D, T, Kernel, kViscosity, DiffusionModel::antuono, kClassic>(prm, P, g, out);
   }
 }
 
@@ -530,7 +576,9 @@ void compute(const FluidParameters& params, const ParticleArrays& particles, con
   // 0.02 against 0.0% in double (cause not found), so laminar_sps stays in
   // double, and so do background pressures (their large equal parts of
   // p_i/rho_i^2 + p_j/rho_j^2 would cancel float's digits away).
-  if (FLOTSAM_FLOAT_PAIRS && params.viscosity == ViscosityModel::artificial && params.background_pressure == 0) {
+  // The Riemann scheme (zhang_hu_adams_2017.hpp) stays in double: not validated in float.
+  if (FLOTSAM_FLOAT_PAIRS && params.viscosity == ViscosityModel::artificial && params.background_pressure == 0 &&
+      params.scheme == PressureScheme::classic) {
     return dispatch_kernel<D, float>(params, particles, grid, rates);
   }
   return dispatch_kernel<D, Real>(params, particles, grid, rates);

@@ -42,6 +42,7 @@ std::vector<std::string> scene_differences(const Scene& a, const Scene& b) {
   d.field("fluid.smoothing", fa.smoothing, fb.smoothing);
   d.field("fluid.sound_speed", fa.sound_speed, fb.sound_speed);
   d.field("fluid.background_pressure", fa.background_pressure, fb.background_pressure);
+  d.field("fluid.scheme", fa.scheme, fb.scheme);
   d.field("fluid.viscosity.model", fa.viscosity.model, fb.viscosity.model);
   d.field("fluid.viscosity.alpha", fa.viscosity.alpha, fb.viscosity.alpha);
   d.field("fluid.viscosity.nu", fa.viscosity.nu, fb.viscosity.nu);

@@ -142,6 +142,25 @@ TEST(SceneErrors, UnknownEnumListsChoices) {
             "expected one of \"wendland\", \"cubic\", got \"wendlnd\"; did you mean 'wendland'?");
 }
 
+TEST(SceneErrors, UnknownSchemeListsChoices) {
+  const CaseError e = load_error("[fluid]\nspacing = 0.05\nscheme = \"riemman\"\n");
+  expect_at(e, 3, 10, "fluid.scheme");
+  EXPECT_EQ(e.message, "expected one of \"classic\", \"riemann\", got \"riemman\"; did you mean 'riemann'?");
+}
+
+// The Riemann scheme carries its own dissipation: density diffusion on top
+// (the default fourtakas, or any model named) is refused at the scheme key.
+TEST(SceneErrors, RiemannSchemeRefusesDensityDiffusion) {
+  for (const std::string diffusion : {"", "density_diffusion = { model = \"fourtakas\" }\n",
+                                      "density_diffusion = { model = \"antuono\" }\n"}) {
+    const CaseError e = load_error("[fluid]\nspacing = 0.05\nscheme = \"riemann\"\n" + diffusion +
+                                   "[tank]\nsize = [2.0, 1.0]\nwater_depth = 0.5\n");
+    expect_at(e, 3, 10, "fluid.scheme");
+    EXPECT_EQ(e.message, "scheme = \"riemann\" brings its own dissipation (the Riemann solver's star state, "
+                         "Zhang, Hu & Adams 2017): set density_diffusion = { model = \"none\" }");
+  }
+}
+
 TEST(SceneErrors, UnknownFlagName) {
   const CaseError e = load_error(with_minimal(R"([[body]]
 name = "c"

@@ -12,6 +12,17 @@
 namespace flotsam {
 namespace {
 
+// [fluid] scheme: classic by default; riemann with density diffusion off.
+TEST(SceneParse, PressureScheme) {
+  EXPECT_EQ(load_case_string(test::minimal_case, "case.toml").fluid.scheme, PressureScheme::classic);
+  const Scene s = load_case_string("[fluid]\nspacing = 0.05\nscheme = \"riemann\"\n"
+                                   "density_diffusion = { model = \"none\" }\n"
+                                   "[tank]\nsize = [2.0, 1.0]\nwater_depth = 0.5\n",
+                                   "case.toml");
+  EXPECT_EQ(s.fluid.scheme, PressureScheme::riemann);
+  EXPECT_EQ(s.fluid.density_diffusion.model, DiffusionModel::none);
+}
+
 // Every key of every table, each checked against the value written.
 TEST(SceneParse, EveryKeyReachesItsField) {
   const Scene s = load_case_string(test::every_key_case, "every.toml");

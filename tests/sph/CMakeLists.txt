@@ -1,6 +1,7 @@
 flotsam_add_test(sph_tests
   SOURCES kernels_test.cpp neighbour_grid_test.cpp shifting_test.cpp tait_eos_test.cpp adami_2012_boundary_pressure_test.cpp
-          fourtakas_2019_test.cpp antuono_2010_test.cpp fluid_forces_test.cpp integrators_test.cpp
+          fourtakas_2019_test.cpp antuono_2010_test.cpp zhang_hu_adams_2017_test.cpp fluid_forces_test.cpp
+          integrators_test.cpp
   LIBS flotsam_sph)
 # The interaction's tests pick their tolerance by the pair loop's type (float
 # where FLOTSAM_FLOAT_PAIRS is on and the scene allows it; core/sph/CMakeLists.txt).

@@ -13,6 +13,13 @@
 //   or laminar (Lo & Shao 2002) + SPS (Dalrymple & Rogers 2006) in place of Pi:
 //     + sum_j m 4 nu r_ij . grad_i W_ij / ((rho_i + rho_j)(r^2 + eta^2)) v_ij
 //     + sum_j m (T_i/rho_i + T_j/rho_j) . grad_i W_ij,
+//   or the Riemann scheme (Zhang, Hu & Adams 2017, sph/zhang_hu_adams_2017.hpp),
+//   no density diffusion: the pair's 1D Riemann problem along e = r_ji / |r_ji|,
+//     U_L = v_i . e, U_R = v_j . e (a boundary side mirrored: 2 v_b . e - U_fluid),
+//     U* = (U_L + U_R)/2 + (p_i - p_j)/(2 rho_bar c0), rho_bar = (rho_i + rho_j)/2,
+//     p* = (p_i + p_j)/2 + rho_bar beta (U_L - U_R)/2, beta = min(3 max(U_L - U_R, 0), c0),
+//     d rho_i/dt = 2 rho_i sum_j V_j (U_L - U*) e . grad_i W_ij,
+//     pressure term -2 sum_j m p* / (rho_i rho_j) grad_i W_ij (viscosity as above),
 // with grad_i W_ij = F(r) r_ij, eta^2 = 0.01 h^2, pairs within 2h, no
 // boundary-boundary pairs; walls get no acceleration, body particles the
 // fluid's force per mass (no gravity). Each in 2D and 3D, for a jittered
@@ -72,13 +79,15 @@ struct Case {
   DiffusionModel diffusion = DiffusionModel::fourtakas;
   std::array<bool, 3> periodic{false, false, false};
   Real background = 0;  // p_b: 0 lets the artificial viscosity take the float pair loop
+  PressureScheme scheme = PressureScheme::classic;
   int sites = 0;        // lattice sites per direction; 0: 12 in 2D (4 cells of 2h), 8 in 3D (3 cells)
 };
 
 // Whether the interaction computes this case's pair terms in float
 // (fluid_interaction.hpp, compute()).
 bool float_pairs(const Case& c) {
-  return FLOTSAM_TEST_FLOAT_PAIRS && c.viscosity == ViscosityModel::artificial && c.background == 0;
+  return FLOTSAM_TEST_FLOAT_PAIRS && c.viscosity == ViscosityModel::artificial && c.background == 0 &&
+         c.scheme == PressureScheme::classic;
 }
 
 struct Scene {
@@ -103,6 +112,7 @@ FluidParameters parameters(const Case& c) {
   prm.eos_gamma = kGamma;
   prm.eos_stiffness = kC0 * kC0 * kRho0 / kGamma;
   prm.background_pressure = c.background;
+  prm.scheme = c.scheme;
   prm.alpha = 1;
   prm.nu = Real(1e-3);
   prm.delta = Real(0.1);
@@ -323,7 +333,26 @@ Reference reference(const Scene& s) {
       }
       const double rho_i = P.density[i], rho_j = P.density[j];
       if (fluid(i)) out.max_viscous_rate = std::max(out.max_viscous_rate, std::abs(h * v_dot_r / (r2 + eta2)));
-      const double t_cont = m * F * v_dot_r;
+      const bool riemann = c.scheme == PressureScheme::riemann;
+      double t_cont = m * F * v_dot_r;
+      double p_star = 0;  // Riemann: the star pressure
+      if (riemann) {
+        const double rl = std::sqrt(r2);
+        double e[3] = {}, e_dot_grad = 0, ul = 0, ur = 0;  // e from i to j
+        for (int d = 0; d < D; ++d) {
+          e[d] = -r[d] / rl;
+          e_dot_grad += e[d] * F * r[d];
+          ul += vel(i, d) * e[d];
+          ur += vel(j, d) * e[d];
+        }
+        if (!fluid(j)) ur = 2 * ur - ul;  // the boundary's side: the fluid's velocity mirrored
+        if (!fluid(i)) ul = 2 * ul - ur;
+        const double rho_bar = 0.5 * (rho_i + rho_j), pl = P.pressure[i], pr = P.pressure[j];
+        const double u_star = 0.5 * (ul + ur) + (pl - pr) / (2 * rho_bar * kC0);
+        const double beta = std::min(3 * std::max(ul - ur, 0.0), double(kC0));
+        p_star = 0.5 * (pl + pr) + 0.5 * rho_bar * beta * (ul - ur);
+        t_cont = 2 * rho_i * (m / rho_j) * (ul - u_star) * e_dot_grad;
+      }
       cont += t_cont;
       rate_abs += std::abs(t_cont);
       if (c.diffusion != DiffusionModel::none && fluid(i) && fluid(j)) {
@@ -345,7 +374,8 @@ Reference reference(const Scene& s) {
         rate_abs += std::abs(t);
       }
       if (P.kind[i] == ParticleKind::wall) continue;
-      const double p_term = P.pressure[i] / (rho_i * rho_i) + P.pressure[j] / (rho_j * rho_j);
+      const double p_term = riemann ? 2 * p_star / (rho_i * rho_j)
+                                    : P.pressure[i] / (rho_i * rho_i) + P.pressure[j] / (rho_j * rho_j);
       double pi = 0;  // Monaghan 1992
       if (c.viscosity == ViscosityModel::artificial && v_dot_r < 0) {
         const double mu = h * v_dot_r / (r2 + eta2);
@@ -405,6 +435,7 @@ std::string case_name(const Case& c) {
   if (!any) name += "None";
   name += c.background == 0 ? "" : "_Background";
   if (c.sites > 0) name += "_Sites" + std::to_string(c.sites);
+  if (c.scheme == PressureScheme::riemann) name += "_Riemann";
   return name;
 }
 
@@ -422,6 +453,18 @@ std::vector<Case> all_cases() {
               c.periodic = {(mask & 1) != 0, (mask & 2) != 0, (mask & 4) != 0};
               cases.push_back(c);
             }
+  // The Riemann scheme (no density diffusion), every kernel, viscosity and periodicity.
+  for (int D : {2, 3})
+    for (KernelType k : {KernelType::wendland, KernelType::cubic})
+      for (ViscosityModel v : {ViscosityModel::artificial, ViscosityModel::laminar_sps})
+        for (int mask = 0; mask < (D == 3 ? 8 : 4); ++mask)
+          for (Real pb : {Real(0), Real(500)}) {
+            Case c;
+            c.dimension = D; c.kernel = k; c.viscosity = v; c.diffusion = DiffusionModel::none; c.background = pb;
+            c.periodic = {(mask & 1) != 0, (mask & 2) != 0, (mask & 4) != 0};
+            c.scheme = PressureScheme::riemann;
+            cases.push_back(c);
+          }
   return cases;
 }
 
@@ -528,14 +571,18 @@ INSTANTIATE_TEST_SUITE_P(WiderBox, FluidForcesReference, ::testing::ValuesIn(wid
 // momentum change sum_i m a_i over fluid and body is zero to rounding
 // (relative to the sum of |m a| terms): the body's total is minus the
 // fluid's (and large against the tolerance), for each kernel and viscosity model, in the float and the
-// double pair loop. Fails if a 3D term is not antisymmetric (e.g. a stress
+// double pair loop, classic and Riemann (whose p* is symmetric in i, j, the
+// mirrored boundary velocity included). Fails if a 3D term is not antisymmetric (e.g. a stress
 // component taken from one particle only, or a z term with the wrong sign).
 TEST(FluidForces3D, MomentumIsConservedInAPeriodicBox) {
   for (KernelType k : {KernelType::wendland, KernelType::cubic})
     for (ViscosityModel v : {ViscosityModel::artificial, ViscosityModel::laminar_sps})
-      for (Real pb : {Real(0), Real(500)}) {
+      for (Real pb : {Real(0), Real(500)})
+        for (PressureScheme scheme : {PressureScheme::classic, PressureScheme::riemann}) {
         Case c;
         c.dimension = 3; c.kernel = k; c.viscosity = v; c.background = pb; c.periodic = {true, true, true};
+        c.scheme = scheme;
+        if (scheme == PressureScheme::riemann) c.diffusion = DiffusionModel::none;
         Scene s = make_scene(c, 8, /*walls=*/false, /*body=*/true);
         s.prm.gravity = {0, 0, 0};
         FluidRates rates;
@@ -574,10 +621,12 @@ TEST(FluidForces3D, MomentumIsConservedInAPeriodicBox) {
 TEST(FluidForces3D, UniformPressureLatticeAtRestStaysAtRest) {
   for (KernelType k : {KernelType::wendland, KernelType::cubic})
     for (ViscosityModel v : {ViscosityModel::artificial, ViscosityModel::laminar_sps})
-      for (DiffusionModel f : {DiffusionModel::fourtakas, DiffusionModel::molteni, DiffusionModel::antuono})
+      for (DiffusionModel f : {DiffusionModel::fourtakas, DiffusionModel::molteni, DiffusionModel::antuono,
+                               DiffusionModel::none})  // none: the Riemann scheme
         for (Real pb : {Real(0), Real(1000)}) {
           Case c;
           c.dimension = 3; c.kernel = k; c.viscosity = v; c.diffusion = f; c.background = pb;
+          if (f == DiffusionModel::none) c.scheme = PressureScheme::riemann;
           c.periodic = {true, true, true};
           Scene s = make_scene(c, 8, /*walls=*/false, /*body=*/false, /*jitter=*/false);
           s.prm.gravity = {0, 0, 0};
@@ -608,14 +657,17 @@ TEST(FluidForces3D, UniformPressureLatticeAtRestStaysAtRest) {
 
 // The 3D interaction gathers per particle in a fixed order, so its results
 // are bit for bit the same with 1 and 3 threads (fluid_forces.hpp), in the
-// float and double pair loops and with SPS. Fails on a race or a
+// float and double pair loops, with SPS and with the Riemann scheme. Fails on a race or a
 // thread-dependent reduction order in a 3D path.
 TEST(FluidForces3D, ResultsDoNotDependOnTheThreadCount) {
   for (ViscosityModel v : {ViscosityModel::artificial, ViscosityModel::laminar_sps})
-    for (Real pb : {Real(0), Real(500)}) {
+    for (Real pb : {Real(0), Real(500)})
+      for (PressureScheme scheme : {PressureScheme::classic, PressureScheme::riemann}) {
       Case c;
       c.viscosity = v;
       c.background = pb;
+      c.scheme = scheme;
+      if (scheme == PressureScheme::riemann) c.diffusion = DiffusionModel::none;
       c.periodic = {true, false, true};
       c.sites = 11;
       const Scene s = make_scene(c, 11);

@@ -1,10 +1,18 @@
 # Validation against reference data and closed forms, at CI resolution
 # (label "validation", run by default); finer runs carry the label "long".
 flotsam_add_test(validation_tests
-  SOURCES validation_support.cpp dam_break_test.cpp hydrostatic_test.cpp taylor_green_test.cpp
+  SOURCES validation_support.cpp dam_break_test.cpp hydrostatic_support.cpp hydrostatic_test.cpp taylor_green_test.cpp
   LIBS flotsam_measure flotsam_scene
   LABELS validation)
 target_compile_definitions(validation_tests PRIVATE
+  FLOTSAM_VALIDATION_OUT="${PROJECT_BINARY_DIR}/validation")
+# The Riemann scheme (fluid.scheme = "riemann", Zhang, Hu & Adams 2017) on the
+# hydrostatic tank: not met (near-surface pressure), so under "long".
+flotsam_add_test(validation_riemann_long_tests
+  SOURCES validation_support.cpp hydrostatic_support.cpp hydrostatic_riemann_long_test.cpp
+  LIBS flotsam_measure flotsam_scene
+  LABELS long)
+target_compile_definitions(validation_riemann_long_tests PRIVATE
   FLOTSAM_VALIDATION_OUT="${PROJECT_BINARY_DIR}/validation")
 
 # 3D (issue 18) at CI resolution: the 2D dam break

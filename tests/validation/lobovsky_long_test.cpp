@@ -26,5 +26,19 @@ TEST(LobovskyLong, SensorOneAndWaterLevelsAtDx0005) {
 
 TEST(LobovskyLong, WaterLevelsAtTheCiSpacing) { expect_levels(validation::run_lobovsky(0.0075, "ci_levels")); }
 
+// Sensor 1 at the CI spacing under the Riemann scheme (fluid.scheme =
+// "riemann", Zhang, Hu & Adams 2017: no density diffusion, no artificial
+// viscosity, Adami walls): the CI test's two criteria. Not met
+// (docs/validation.md, "Quiet pressure"): impact 9.8% late, plateau 15% high.
+TEST(LobovskyLong, RiemannSchemeSensorOneAtTheCiSpacing) {
+  const validation::LobovskyResult r = validation::run_lobovsky(
+      0.0075, "ci_riemann",
+      {"fluid.scheme=riemann", "fluid.density_diffusion={ model = \"none\" }", "fluid.viscosity.alpha=0",
+       "fluid.walls=adami_2012"});
+  ASSERT_FALSE(r.T.empty());
+  EXPECT_LE(std::abs(r.impact - r.impact_ref) / r.impact_ref, 0.02) << "impact T " << r.impact;
+  EXPECT_LE(std::abs(r.plateau - r.plateau_ref) / r.plateau_ref, 0.10) << "plateau " << r.plateau;
+}
+
 }  // namespace
 }  // namespace flotsam

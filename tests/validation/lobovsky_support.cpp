@@ -80,12 +80,18 @@ LobovskyResult run_lobovsky(double spacing, const std::string& tag, const std::v
   const auto peak_ref = std::max_element(pr.begin(), pr.end());
   r.peak_ref = *peak_ref;
   r.peak_time_ref = Tr[static_cast<std::size_t>(peak_ref - pr.begin())];
-  r.plateau = signal_spread(r.T, r.sensor, plateau_from, plateau_to).mean;
-  r.plateau_ref = signal_spread(Tr, pr, plateau_from, plateau_to).mean;
+  const SignalSpread plateau = signal_spread(r.T, r.sensor, plateau_from, plateau_to);
+  const SignalSpread plateau_ref = signal_spread(Tr, pr, plateau_from, plateau_to);
+  r.plateau = plateau.mean;
+  r.plateau_ref = plateau_ref.mean;
+  r.plateau_swing = plateau.relative;
+  r.plateau_swing_ref = plateau_ref.relative;
   std::printf("Lobovsky dx %.4g: sensor 1 impact T = %.4f (experiment %.4f, %+.2f%%), plateau mean %.4f "
               "(experiment %.4f, %+.1f%%), peak %.3f at T = %.4f (experiment %.3f at %.4f)\n",
               spacing, r.impact, r.impact_ref, 100 * (r.impact - r.impact_ref) / r.impact_ref, r.plateau, r.plateau_ref,
               100 * (r.plateau - r.plateau_ref) / r.plateau_ref, r.peak, r.peak_time, r.peak_ref, r.peak_time_ref);
+  std::printf("Lobovsky dx %.4g: sensor 1 swing over the plateau (std / mean) %.1f%% (experiment %.1f%%)\n", spacing,
+              100 * r.plateau_swing, 100 * r.plateau_swing_ref);
 
   // Water levels at the experiment's samples up to T = 6.
   for (std::size_t k = 0; k < 4; ++k) {

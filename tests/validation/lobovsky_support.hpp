@@ -19,6 +19,8 @@ struct LobovskyResult {
   double impact = 0, impact_ref = 0;
   double peak = 0, peak_ref = 0, peak_time = 0, peak_time_ref = 0;
   double plateau = 0, plateau_ref = 0;
+  // The sensor's swing over the plateau: its standard deviation over its mean there.
+  double plateau_swing = 0, plateau_swing_ref = 0;
   // Water levels: the largest |h - h_ref| / H over the experiment's samples
   // up to T = 6 at each gauge, and where it is.
   double level_error[4] = {0, 0, 0, 0};

@@ -14,7 +14,10 @@ std::vector<DiffusionScheme> diffusion_schemes() {
           {"molteni", {model + "molteni"}},
           {"fourtakas", {model + "fourtakas"}},
           {"antuono", {model + "antuono"}},
-          {"antuono+sun_2017", {model + "antuono", "fluid.shifting.model=sun_2017"}}};
+          {"antuono+sun_2017", {model + "antuono", "fluid.shifting.model=sun_2017"}},
+          // Zhang, Hu & Adams 2017: the Riemann solver's dissipation alone (no
+          // density diffusion, no artificial viscosity), as the paper runs it.
+          {"riemann", {"fluid.scheme=riemann", model + "none", "fluid.viscosity.alpha=0"}}};
 }
 
 WedgeNoise measure_wedge_noise(int deadrise_deg, double spacing, const DiffusionScheme& scheme) {

@@ -19,7 +19,8 @@ struct DiffusionScheme {
   std::vector<std::string> overrides;  // e.g. {"fluid.density_diffusion.model=antuono"}
 };
 
-// none, molteni, fourtakas, antuono, antuono + Sun 2017 shifting (delta-plus-SPH).
+// none, molteni, fourtakas, antuono, antuono + Sun 2017 shifting (delta-plus-SPH),
+// riemann (Zhang, Hu & Adams 2017; fluid.scheme = "riemann").
 std::vector<DiffusionScheme> diffusion_schemes();
 
 struct WedgeNoise {

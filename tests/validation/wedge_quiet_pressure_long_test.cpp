@@ -2,9 +2,10 @@
 // (dx 0.01): the raw slamming coefficient's standard deviation over
 // V t / z_k in [0.2, 0.8] below 10% of its mean, 30 and 45 deg, for the best
 // of the measured schemes (wedge_schemes_long_test.cpp, docs/validation.md
-// "Quiet pressure"): Molteni & Colagrossi 2009 diffusion, 18.0% and 13.5%
-// measured. No scheme meets it at this spacing, so the test carries the label
-// "long" (it fails) until one does.
+// "Quiet pressure"): the Riemann scheme of Zhang, Hu & Adams 2017
+// (fluid.scheme = "riemann"), 15.4% and 10.04% measured (Molteni & Colagrossi
+// 2009 diffusion, the best before it: 18.0% and 13.5%). No scheme meets it at
+// this spacing, so the test carries the label "long" (it fails) until one does.
 #include <gtest/gtest.h>
 
 #include "wedge_noise_support.hpp"
@@ -12,15 +13,21 @@
 namespace flotsam {
 namespace {
 
-const validation::DiffusionScheme kBest{"molteni", {"fluid.density_diffusion.model=molteni"}};
+// The best measured scheme, by its name in wedge_noise_support.cpp's list.
+validation::DiffusionScheme best_scheme() {
+  for (const validation::DiffusionScheme& s : validation::diffusion_schemes())
+    if (s.name == "riemann") return s;
+  ADD_FAILURE() << "no scheme named riemann";
+  return {};
+}
 
 TEST(WedgeQuietPressure, ThirtyDegreesStdBelowTenPercentOfMean) {
-  const validation::WedgeNoise w = validation::measure_wedge_noise(30, 0.01, kBest);
+  const validation::WedgeNoise w = validation::measure_wedge_noise(30, 0.01, best_scheme());
   EXPECT_LT(w.cs.relative, 0.10) << "mean Cs " << w.cs.mean << ", std " << w.cs.std_dev;
 }
 
 TEST(WedgeQuietPressure, FortyFiveDegreesStdBelowTenPercentOfMean) {
-  const validation::WedgeNoise w = validation::measure_wedge_noise(45, 0.01, kBest);
+  const validation::WedgeNoise w = validation::measure_wedge_noise(45, 0.01, best_scheme());
   EXPECT_LT(w.cs.relative, 0.10) << "mean Cs " << w.cs.mean << ", std " << w.cs.std_dev;
 }
 
