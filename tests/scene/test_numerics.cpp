@@ -88,7 +88,7 @@ TEST(SceneNumerics, AnOscillatingBodyMakesWavesAConstantOneDoesNot) {
 
 // [fluid] keys that choose the numerics, not the physics (spacing is the
 // resolution; density, gravity and the water's kinematic viscosity nu are physical).
-const std::set<std::string> numerical_keys = {"lattice", "kernel", "smoothing", "sound_speed",
+const std::set<std::string> numerical_keys = {"scheme", "lattice", "kernel", "smoothing", "sound_speed",
                                               "background_pressure", "density_diffusion", "shifting",
                                               "walls", "integrator", "verlet_euler_interval", "cfl"};
 
@@ -111,6 +111,7 @@ std::string without_numerical_keys(const std::string& text, const std::string& n
 // The FluidSettings fields that differ, by name.
 std::set<std::string> differences(const FluidSettings& a, const FluidSettings& b) {
   std::set<std::string> d;
+  if (a.scheme != b.scheme) d.insert("scheme");
   if (a.lattice != b.lattice) d.insert("lattice");
   if (a.kernel != b.kernel) d.insert("kernel");
   if (a.smoothing != b.smoothing) d.insert("smoothing");
