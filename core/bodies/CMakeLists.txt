@@ -19,6 +19,7 @@ add_library(flotsam_bodies STATIC
   body_motion.cpp
   body_motion_3d.cpp
   power_take_off.cpp
+  hinge_joint.cpp
   paddle_motion_3d.cpp
   prescribed_motion.cpp
   orientation_3d.cpp

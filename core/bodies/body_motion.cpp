@@ -13,6 +13,14 @@ void acceleration(const BodyModel& m, const BodyState& b, const BodyConstants& k
   a = {0.0, 0.0};
   alpha = 0.0;
   if (m.motion != MotionType::free) return;
+  if (m.hinge) {
+    // Turning about its hinge (hinge_joint.hpp): alpha = M_P / I_P, A_G = alpha z x r - omega^2 r
+    alpha = hinge_angular_acceleration(m, b, k.gravity);
+    const Vec2d r = hinge_arm(*m.hinge, b);
+    const double w2 = b.angular_velocity * b.angular_velocity;
+    a = {-alpha * r[1] - w2 * r[0], alpha * r[0] - w2 * r[1]};
+    return;
+  }
   // The PTO's load on its dof (power_take_off.hpp), added last: bodies without one keep their bits
   const int pto = m.pto ? m.pto->dof : -1;
   for (int d = 0; d < 2; ++d) {
@@ -220,6 +228,13 @@ void body_predictor(const std::vector<BodyModel>& models, const BodyConstants& k
     Vec2d a;
     double alpha;
     acceleration(models[i], b, k, a, alpha);
+    if (models[i].hinge) {
+      // A hinged body: its angle alone, the centre of mass placed on the hinge
+      b.angle += 0.5 * dt * b.angular_velocity;
+      b.angular_velocity += 0.5 * dt * alpha;
+      place_on_hinge(*models[i].hinge, b);
+      continue;
+    }
     // r^{n+1/2} = r^n + dt/2 v^n,  v^{n+1/2} = v^n + dt/2 a^n
     for (int d = 0; d < 2; ++d) {
       b.position[d] += 0.5 * dt * b.velocity[d];
@@ -240,6 +255,12 @@ void body_corrector(const std::vector<BodyModel>& models, const BodyConstants& k
     Vec2d a;
     double alpha;
     acceleration(models[i], b, k, a, alpha);
+    if (models[i].hinge) {
+      b.angular_velocity = b.start_angular_velocity + dt * alpha;
+      b.angle = b.start_angle + 0.5 * dt * (b.start_angular_velocity + b.angular_velocity);
+      place_on_hinge(*models[i].hinge, b);
+      continue;
+    }
     // v^{n+1} = v^n + dt a^{n+1/2},  r^{n+1} = r^n + dt (v^n + v^{n+1}) / 2
     for (int d = 0; d < 2; ++d) {
       b.velocity[d] = b.start_velocity[d] + dt * a[d];

@@ -11,6 +11,7 @@
 
 #include "bodies/body_shape.hpp"
 #include "bodies/body_shape_3d.hpp"
+#include "bodies/hinge_joint.hpp"
 #include "bodies/mooring_line.hpp"
 #include "bodies/power_take_off_law.hpp"
 #include "bodies/rigid_motion_3d.hpp"
@@ -69,6 +70,7 @@ struct BodyModel {
   std::vector<Vec2d> offsets;       // [count] particle positions from the centre of mass, body frame, m (2D)
   BodyModel3D three_d;              // 3D runs: shape, mechanics, particles (`mass` is then in kg)
   std::optional<PtoModel> pto;      // its [[pto]] (free bodies; none: no PTO term anywhere)
+  std::optional<HingeModel> hinge;  // its [[hinge]] (2D free bodies): it only turns about the hinge (dofs unused)
 };
 
 // A mooring line (design.md [[mooring]]; its law: bodies/mooring_line.hpp):

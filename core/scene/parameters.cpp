@@ -332,6 +332,17 @@ std::span<const Param<PtoSpec>> pto_parameters() {
   return params;
 }
 
+// [[hinge]]
+std::span<const Param<HingeSpec>> hinge_parameters() {
+  using H = HingeSpec;
+  static constexpr Param<H> params[] = {
+      param<&H::body>({.key = "body", .description = "name of the free body pinned at the hinge", .required = true}),
+      param<&H::point>({.key = "point", .unit = "m", .description = "the hinge, world frame", .required = true}),
+      param<&H::to>({.key = "to", .description = "another body to pin it to (not supported yet; leave out: the fixed frame)"}),
+  };
+  return params;
+}
+
 // [[paddle]]
 std::span<const Param<PaddleSpec>> paddle_parameters() {
   using P = PaddleSpec;

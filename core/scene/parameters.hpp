@@ -247,6 +247,7 @@ std::span<const Param<InitialFlow>> initial_flow_parameters();
 std::span<const Param<BodySpec>> body_parameters();
 std::span<const Param<MooringSpec>> mooring_parameters();
 std::span<const Param<PtoSpec>> pto_parameters();
+std::span<const Param<HingeSpec>> hinge_parameters();
 std::span<const Param<PaddleSpec>> paddle_parameters();
 std::span<const Param<DampingZoneSpec>> damping_zone_parameters();
 std::span<const Param<BeachSpec>> beach_parameters();
@@ -283,6 +284,7 @@ void for_each_table(Scene& s, Visitor&& visit) {
   visit(TableInfo{"reference", "what the case's error is measured against"}, s.reference, reference_parameters());
   visit(TableInfo{"view", "the camera of the run's pictures (3D)"}, s.view, view_parameters());
   visit(TableInfo{"pto", "power take-offs on bodies' degrees of freedom"}, s.ptos, pto_parameters());
+  visit(TableInfo{"hinge", "bodies pinned at a point, turning about it"}, s.hinges, hinge_parameters());
 }
 
 // The same tables with the struct types erased: for key look-ups and lists.

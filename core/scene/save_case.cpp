@@ -53,7 +53,10 @@ std::optional<std::string> value_text(const BoundParam& p, int dimension) {
           },
           [](int* v) -> std::optional<std::string> { return std::to_string(*v); },
           [](bool* v) -> std::optional<std::string> { return *v ? "true" : "false"; },
-          [](std::string* v) -> std::optional<std::string> { return quote_toml(*v); },
+          [&](std::string* v) -> std::optional<std::string> {
+            if (v->empty() && !m.required) return std::nullopt;  // an optional name left out (hinge.to)
+            return quote_toml(*v);
+          },
           [&](const EnumRef& e) -> std::optional<std::string> {
             const auto i = static_cast<std::size_t>(e.value());
             if (i >= m.choices.size()) return std::nullopt;

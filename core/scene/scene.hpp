@@ -204,6 +204,16 @@ struct PtoSpec {
   std::string source_location;
 };
 
+// [[hinge]]: a body pinned to the fixed frame at a point, about which alone
+// it turns (bodies/hinge_joint.hpp; 2D). A hinge replaces the body's dofs.
+// `to` names another body to pin it to instead: not supported yet (refused).
+struct HingeSpec {
+  std::string body;
+  Vec3d point{0.0, 0.0, 0.0};  // the hinge, world frame, m
+  std::string to;              // the body it is pinned to ("": the fixed frame)
+  std::string source_location;
+};
+
 // [[paddle]]
 // [[paddle]] waves = { ... }: an irregular sea or a focused wave group
 // (waves/wave_components.hpp) instead of regular waves. `spectrum` regular:
@@ -315,6 +325,7 @@ struct Scene {
   std::vector<BodySpec> bodies;
   std::vector<MooringSpec> moorings;
   std::vector<PtoSpec> ptos;
+  std::vector<HingeSpec> hinges;
   std::vector<PaddleSpec> paddles;
   std::vector<DampingZoneSpec> damping_zones;
   std::optional<BeachSpec> beach;

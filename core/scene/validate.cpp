@@ -351,6 +351,56 @@ struct Checker {
     }
   }
 
+  // A hinge pins a free 2D body to the fixed frame at a point inside the tank
+  // (bodies/hinge_joint.hpp). It replaces the body's dofs (they must be left
+  // as they are, all free) and its initial velocity (it only turns: give
+  // angular_velocity); a PTO on it acts on its turn (dof = "rotation"). One
+  // hinge per body; `to` (a pin to another body) is not supported yet.
+  void hinges() const {
+    const std::vector<std::string_view> names = body_names();
+    std::vector<std::string_view> taken;
+    for (std::size_t i = 0; i < s.hinges.size(); ++i) {
+      const HingeSpec& h = s.hinges[i];
+      const std::string path = element_path("hinge", i, "");
+      if (dim == 3) {
+        fail(path + ".body", "hinges are 2D only for now: a 3D body cannot be pinned yet (fix its dofs instead)");
+      }
+      const auto it = std::find_if(s.bodies.begin(), s.bodies.end(), [&](const BodySpec& b) { return b.name == h.body; });
+      if (it == s.bodies.end()) {
+        fail(path + ".body", "no body named '" + h.body + "'" +
+                                 (names.empty() ? "; the case has no [[body]]" : suggestion(h.body, names)));
+      }
+      const BodySpec& b = *it;
+      const std::string body_path = element_path("body", static_cast<std::size_t>(it - s.bodies.begin()), b.name);
+      if (!h.to.empty()) {
+        fail(path + ".to", "a hinge between two bodies is not supported yet; leave out 'to' to pin body '" + h.body +
+                               "' to the fixed frame at 'point'");
+      }
+      if (b.motion != MotionType::free) {
+        fail(path + ".body", "body '" + h.body + "' is not free (motion = \"free\"): a hinge holds a body the water turns");
+      }
+      if (std::find(taken.begin(), taken.end(), h.body) != taken.end()) {
+        fail(path + ".body", "body '" + h.body + "' already has a [[hinge]]: one hinge per body");
+      }
+      taken.push_back(h.body);
+      if (!inside(h.point)) fail(path + ".point", "point " + fmt(h.point) + " is outside the tank " + tank.str());
+      if (b.dofs != std::array<bool, 3>{true, true, true}) {
+        fail(body_path + ".dofs", "body '" + h.body + "' has a [[hinge]], which leaves it only the turn about the "
+                                  "hinge: leave out dofs");
+      }
+      if (b.velocity[0] != 0.0 || b.velocity[1] != 0.0) {
+        fail(body_path + ".velocity", "body '" + h.body + "' has a [[hinge]] and only turns about it: leave out "
+                                      "velocity (give angular_velocity)");
+      }
+      for (std::size_t j = 0; j < s.ptos.size(); ++j) {
+        if (s.ptos[j].body == h.body && s.ptos[j].dof != PtoDof::rotation) {
+          fail(element_path("pto", j, "") + ".dof", "body '" + h.body + "' has a [[hinge]]: its PTO acts on the "
+                                                     "turn about the hinge, dof = \"rotation\"");
+        }
+      }
+    }
+  }
+
   // A paddle makes regular waves (wave_height and period) or the sea of its
   // waves table: a random sea (hs) or a focused group (amplitude, focus_x,
   // focus_time), never both.
@@ -583,6 +633,7 @@ void validate_scene(const Scene& scene, const LoadContext& ctx) {
   check.bodies();
   check.moorings();
   check.ptos();
+  check.hinges();
   check.waves();
   check.measurements();
   check.reference();

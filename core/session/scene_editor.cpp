@@ -385,6 +385,7 @@ bool SceneEditor::delete_selected() {
       scene_.bodies.erase(scene_.bodies.begin() + static_cast<std::ptrdiff_t>(i));
       std::erase_if(scene_.moorings, [&](const MooringSpec& m) { return m.body == name; });
       std::erase_if(scene_.ptos, [&](const PtoSpec& p) { return p.body == name; });  // its PTO goes with it
+      std::erase_if(scene_.hinges, [&](const HingeSpec& h) { return h.body == name; });  // and its hinge
       break;
     }
     case ObjectKind::paddle: scene_.paddles.erase(scene_.paddles.begin() + static_cast<std::ptrdiff_t>(i)); break;

@@ -7,6 +7,7 @@ add_library(flotsam_sim STATIC
   compile_bodies.cpp
   compile_bodies_3d.cpp
   compile_ptos.cpp
+  compile_hinges.cpp
   compile_waves.cpp
   step.cpp
   divergence.cpp

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "sim/compile_bodies.hpp"
+#include "sim/compile_hinges.hpp"
 #include "sim/compile_ptos.hpp"
 #include "sim/compile_waves.hpp"
 #include "sim/initial_fields.hpp"
@@ -89,6 +90,7 @@ Compiled compile(const Scene& scene) {
   m.still_water_depth = still_water_depth(scene, lattice);
   compile_bodies(scene, layers, m, s);
   compile_ptos(scene, m, s);
+  compile_hinges(scene, m, s);
   place_probes(scene, m);
   if (std::none_of(s.particles.kind.begin(), s.particles.kind.end(),
                    [](ParticleKind k) { return k == ParticleKind::fluid; })) {

@@ -87,6 +87,7 @@ struct Model {
   BodyConstants body_constants;
   bool body_contact = false;         // walls or several bodies to touch
   bool ptos = false;                 // some body has a PTO (BodyModel::pto): the step computes their loads and work
+  bool hinges = false;               // some body has a hinge (BodyModel::hinge): bodies.csv reports the reactions
   // Damping zones: fluid velocity relaxes at rate strength s^2 (1/s), s from
   // 0 at x[0] to 1 at x[1].
   struct DampingZone {

@@ -111,6 +111,15 @@ Snapshot make_snapshot(const Model& model, const State& s) {
     f.pto_window_from = pto.window_from;
     f.pto_window_to = pto.window_to;
   }
+  // Hinges: the pin's reaction from the bodies' last loads.
+  for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+    if (!model.bodies[b].hinge) continue;
+    const Vec2d r = hinge_reaction(model.bodies[b], s.bodies[b], model.body_constants.gravity);
+    BodyFrame& f = snap.bodies[b];
+    f.has_hinge = true;
+    f.hinge_fx = r[0];
+    f.hinge_fy = r[1];
+  }
   // Mooring lines: tension and extension with the bodies where they are now.
   for (const MooringModel& line : model.moorings) {
     const MooringReading r = mooring_reading(line, s.bodies[line.body], p.dimension);

@@ -37,6 +37,10 @@ struct BodyFrame {
   double pto_energy = 0;                  // absorbed inside the window so far, J
   double pto_mean_power = 0;              // that energy over the window's part run so far, W
   double pto_window_from = 0, pto_window_to = 0;  // the window [t0, t1], s
+  // Its hinge (bodies/hinge_joint.hpp; 2D): the pin's force on the body now,
+  // N/m; 0 for a body without one.
+  bool has_hinge = false;
+  double hinge_fx = 0, hinge_fy = 0;
 };
 
 // One mooring line at the snapshot time (moorings.csv), its body where the

@@ -7,8 +7,8 @@
 namespace flotsam::cli {
 
 BodiesCsvWriter::BodiesCsvWriter(const std::filesystem::path& out_dir, const ResumePoint* resume, int dimension,
-                                 bool pto_columns)
-    : path_(out_dir / "bodies.csv"), dimension_(dimension), pto_columns_(pto_columns) {
+                                 bool pto_columns, bool hinge_columns)
+    : path_(out_dir / "bodies.csv"), dimension_(dimension), pto_columns_(pto_columns), hinge_columns_(hinge_columns) {
   out_.precision(9);
   if (resume) {
     keep_first_lines(path_, 1 + resume->frames * resume->first.bodies.size());
@@ -25,7 +25,8 @@ BodiesCsvWriter::BodiesCsvWriter(const std::filesystem::path& out_dir, const Res
   } else {
     out_ << "time,body,x,y,angle,vx,vy,omega,fx,fy,torque,mooring_fx,mooring_fy";
   }
-  out_ << (pto_columns_ ? ",pto_force,pto_power\n" : "\n");
+  if (pto_columns_) out_ << ",pto_force,pto_power";
+  out_ << (hinge_columns_ ? ",hinge_fx,hinge_fy\n" : "\n");
   out_.flush();
 }
 
@@ -42,6 +43,7 @@ void BodiesCsvWriter::write(const Snapshot& frame) {
            << b.mooring_fy;
     }
     if (pto_columns_) out_ << ',' << b.pto_force << ',' << b.pto_power;  // 0, 0 for a body without a PTO
+    if (hinge_columns_) out_ << ',' << b.hinge_fx << ',' << b.hinge_fy;  // 0, 0 for a body without a hinge
     out_ << '\n';
   }
   out_.flush();

@@ -328,7 +328,7 @@ int run_case(const RunOptions& given, std::ostream& log, bool log_is_tty, const 
     const std::string case_text = case_copy_text(scene, options);
     if (!restart) write_text_file(out_dir / "case.toml", case_text);
     frames->add(std::make_unique<CsvFrameWriter>(out_dir, resume));
-    if (!model.bodies.empty()) frames->add(std::make_unique<BodiesCsvWriter>(out_dir, resume, model.dimension, model.ptos));
+    if (!model.bodies.empty()) frames->add(std::make_unique<BodiesCsvWriter>(out_dir, resume, model.dimension, model.ptos, model.hinges));
     if (!model.moorings.empty())
       frames->add(std::make_unique<MooringsCsvWriter>(out_dir, model.moorings.size(), resume));
     if (!model.gauges.empty()) frames->add(std::make_unique<GaugesCsvWriter>(out_dir, model, resume));

@@ -34,7 +34,7 @@ void RunRecording::begin(const Model& model, const Scene& scene, const Snapshot&
     std::ofstream out(dir_ / "case.toml", std::ios::binary);
     if (!(out << text)) throw std::runtime_error("cannot write " + (dir_ / "case.toml").string());
     writers_ = std::make_unique<cli::FrameWriters>();
-    if (!model.bodies.empty()) writers_->add(std::make_unique<cli::BodiesCsvWriter>(dir_, nullptr, model.dimension, model.ptos));
+    if (!model.bodies.empty()) writers_->add(std::make_unique<cli::BodiesCsvWriter>(dir_, nullptr, model.dimension, model.ptos, model.hinges));
     if (!model.gauges.empty()) writers_->add(std::make_unique<cli::GaugesCsvWriter>(dir_, model));
     if (!model.probes.empty()) writers_->add(std::make_unique<cli::ProbesCsvWriter>(dir_, model));
     writers_->add(std::make_unique<cli::Hdf5FrameWriter>(path(), model, text, text));

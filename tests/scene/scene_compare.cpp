@@ -114,6 +114,12 @@ std::vector<std::string> scene_differences(const Scene& a, const Scene& b) {
     d.field(n + ".window", x.window, y.window);
   });
 
+  d.list("hinges", a.hinges, b.hinges, [&](const std::string& n, const HingeSpec& x, const HingeSpec& y) {
+    d.field(n + ".body", x.body, y.body);
+    d.field(n + ".point", x.point, y.point);
+    d.field(n + ".to", x.to, y.to);
+  });
+
   d.list("paddles", a.paddles, b.paddles, [&](const std::string& n, const PaddleSpec& x, const PaddleSpec& y) {
     d.field(n + ".type", x.type, y.type);
     d.field(n + ".x", x.x, y.x);

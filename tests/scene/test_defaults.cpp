@@ -131,7 +131,7 @@ TEST(SceneParameters, DescriptorsAgreeWithStructDefaults) {
       }
     }
   });
-  EXPECT_EQ(tables, 15u);
+  EXPECT_EQ(tables, 16u);
 }
 
 // The kinds the studio will pick widgets by.

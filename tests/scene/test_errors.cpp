@@ -636,5 +636,89 @@ TEST(SceneErrors, OnePtoPerBody) {
   EXPECT_EQ(e.message, "body 'buoy' already has a [[pto]]: one PTO per body");
 }
 
+// [[hinge]]: a flap (lines 8-13, then `body_lines`), its hinge after them.
+std::string hinge_case(const std::string& hinge_lines, const std::string& body_lines = "",
+                       const std::string& motion = "free") {
+  return body_case("flap", R"(shape = { type = "box", size = [0.1, 0.4] }
+position = [1.0, 0.4]
+density = 500.0
+motion = ")" + motion + "\"\n" + body_lines + "[[hinge]]\n" + hinge_lines);
+}
+
+TEST(SceneErrors, HingeNamesAnExistingBody) {
+  const CaseError e = load_error(hinge_case("body = \"flop\"\npoint = [1.0, 0.2]\n"));
+  expect_at(e, 15, 8, "hinge[0].body");
+  EXPECT_EQ(e.message, "no body named 'flop'; did you mean 'flap'?");
+}
+
+TEST(SceneErrors, HingeOnlyOnAFreeBody) {
+  const CaseError e = load_error(hinge_case("body = \"flap\"\npoint = [1.0, 0.2]\n", "", "fixed"));
+  expect_at(e, 15, 8, "hinge[0].body");
+  EXPECT_TRUE(contains(e.message, "body 'flap' is not free")) << e.what();
+}
+
+TEST(SceneErrors, OneHingePerBody) {
+  const CaseError e = load_error(
+      hinge_case("body = \"flap\"\npoint = [1.0, 0.2]\n[[hinge]]\nbody = \"flap\"\npoint = [1.0, 0.6]\n"));
+  expect_at(e, 18, 8, "hinge[1].body");
+  EXPECT_EQ(e.message, "body 'flap' already has a [[hinge]]: one hinge per body");
+}
+
+TEST(SceneErrors, HingePointInsideTheTankAndAPoint) {
+  {
+    const CaseError e = load_error(hinge_case("body = \"flap\"\npoint = [2.5, 0.2]\n"));
+    expect_at(e, 16, 9, "hinge[0].point");
+    EXPECT_EQ(e.message, "point [2.5, 0.2] is outside the tank [0, 2] x [0, 1]");
+  }
+  {
+    const CaseError e = load_error(hinge_case("body = \"flap\"\npoint = \"floor\"\n"));
+    expect_at(e, 16, 9, "hinge[0].point");
+    EXPECT_TRUE(contains(e.message, "[x, y]")) << e.what();
+  }
+  {
+    const CaseError e = load_error(hinge_case("body = \"flap\"\n"));
+    EXPECT_EQ(e.key, "hinge[0].point") << e.what();
+    EXPECT_TRUE(contains(e.message, "missing required key 'point'")) << e.what();
+  }
+  {
+    const CaseError e = load_error(hinge_case("body = \"flap\"\npoint = [1.0, 0.2]\naxis = [0, 1, 0]\n"));
+    EXPECT_EQ(e.key, "hinge[0].axis") << e.what();
+    EXPECT_TRUE(contains(e.message, "expected one of: body, point, to")) << e.what();
+  }
+}
+
+TEST(SceneErrors, HingeReplacesTheBodysDofsAndVelocity) {
+  {
+    const CaseError e = load_error(hinge_case("body = \"flap\"\npoint = [1.0, 0.2]\n", "dofs = [\"rotation\"]\n"));
+    expect_at(e, 14, 8, "body.flap.dofs");
+    EXPECT_EQ(e.message, "body 'flap' has a [[hinge]], which leaves it only the turn about the hinge: leave out dofs");
+  }
+  {
+    const CaseError e = load_error(hinge_case("body = \"flap\"\npoint = [1.0, 0.2]\n", "velocity = [0.1, 0.0]\n"));
+    expect_at(e, 14, 12, "body.flap.velocity");
+    EXPECT_TRUE(contains(e.message, "give angular_velocity")) << e.what();
+  }
+  // The default dofs written out are no conflict, nor an initial turn rate
+  const Scene s = load_case_string(
+      hinge_case("body = \"flap\"\npoint = [1.0, 0.2]\n", "dofs = [\"x\", \"y\", \"rotation\"]\nangular_velocity = 0.5\n"),
+      "ok.toml");
+  ASSERT_EQ(s.hinges.size(), 1u);
+  EXPECT_EQ(s.hinges[0].point, (Vec3d{1.0, 0.2, 0.0}));
+}
+
+TEST(SceneErrors, HingeToAnotherBodyIsNotSupportedYet) {
+  const CaseError e = load_error(hinge_case("body = \"flap\"\npoint = [1.0, 0.2]\nto = \"flap\"\n"));
+  expect_at(e, 17, 6, "hinge[0].to");
+  EXPECT_EQ(e.message, "a hinge between two bodies is not supported yet; leave out 'to' to pin body 'flap' to the "
+                       "fixed frame at 'point'");
+}
+
+TEST(SceneErrors, HingedBodysPtoActsOnItsTurn) {
+  const CaseError e = load_error(
+      hinge_case("body = \"flap\"\npoint = [1.0, 0.2]\n[[pto]]\nbody = \"flap\"\ndof = \"x\"\ndamping = 5.0\n"));
+  expect_at(e, 19, 7, "pto[0].dof");
+  EXPECT_EQ(e.message, "body 'flap' has a [[hinge]]: its PTO acts on the turn about the hinge, dof = \"rotation\"");
+}
+
 }  // namespace
 }  // namespace flotsam

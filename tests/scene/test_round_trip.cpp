@@ -34,6 +34,33 @@ TEST(SceneRoundTrip, MinimalCaseWritesDefaultsExplicitly) {
   EXPECT_TRUE(test::same_scene(s, reload(s)));
 }
 
+// A [[hinge]] comes back with its body and point; `to` (not given) is not written.
+TEST(SceneRoundTrip, Hinge) {
+  const Scene s = load_case_string(std::string(test::minimal_case) + R"(
+[[body]]
+name = "flap"
+shape = { type = "box", size = [0.1, 0.4] }
+position = [1.0, 0.4]
+density = 500.0
+[[hinge]]
+body = "flap"
+point = [1.0, 0.2]
+[[pto]]
+body = "flap"
+dof = "rotation"
+damping = 3.0
+)", "hinge.toml");
+  const std::string saved = save_case(s);
+  const Scene back = load_case_string(saved, "saved.toml");
+  EXPECT_TRUE(test::same_scene(s, back)) << saved;
+  ASSERT_EQ(back.hinges.size(), 1u);
+  EXPECT_EQ(back.hinges[0].body, "flap");
+  EXPECT_EQ(back.hinges[0].point, (Vec3d{1.0, 0.2, 0.0}));
+  EXPECT_NE(saved.find("[[hinge]]\nbody = \"flap\""), std::string::npos) << saved;
+  EXPECT_EQ(saved.find("\nto = "), std::string::npos) << saved;
+  EXPECT_EQ(save_case(back), saved);
+}
+
 // Numbers that need all 17 digits, awkward strings, values built in code.
 TEST(SceneRoundTrip, ExactNumbersAndEscapedStrings) {
   Scene s;

@@ -210,6 +210,13 @@ TEST(Scene3D, PtoTakesA3DDof) {
   }
 }
 
+TEST(Scene3D, HingesAre2DOnly) {
+  const std::string text = std::string(three_d_case) + "\n[[hinge]]\nbody = \"ball\"\npoint = [1.0, 0.5, 0.3]\n";
+  const CaseError e = test::load_error(text);
+  EXPECT_EQ(e.key, "hinge[0].body") << e.what();
+  EXPECT_TRUE(contains(e.message, "hinges are 2D only for now")) << e.what();
+}
+
 TEST(Scene3D, RoundTripIsExact) {
   const Scene s = load_case_string(three_d_case, "three_d.toml");
   const std::string saved = save_case(s);

@@ -95,6 +95,41 @@ TEST(BodiesCsv, PtoColumnsAndSummaryKeys) {
   EXPECT_EQ(j["bodies"]["float"]["pto_window"], nlohmann::ordered_json::array({1.0, 3.0}));
 }
 
+// A case with a hinge (and a PTO): bodies.csv gains hinge_fx,hinge_fy after
+// the PTO's columns (0,0 for a body without a hinge); without a hinge the
+// columns are as they were.
+TEST(BodiesCsv, HingeColumns) {
+  const auto dir = std::filesystem::temp_directory_path() / "flotsam_bodies_csv_hinge_test";
+  std::filesystem::create_directories(dir);
+  Snapshot s = frame_with_body(0.0);
+  BodyFrame f;
+  f.name = "flap";
+  f.omega = 0.25;
+  f.has_pto = true;
+  f.pto_force = -50.0;
+  f.pto_power = 12.5;
+  f.has_hinge = true;
+  f.hinge_fx = -30.5;
+  f.hinge_fy = 981.0;
+  s.bodies.push_back(f);
+  for (const bool pto : {true, false}) {
+    {
+      BodiesCsvWriter w(dir, nullptr, 2, pto, true);
+      w.write(s);
+    }
+    std::ifstream in(dir / "bodies.csv");
+    std::string header, row0, row1;
+    std::getline(in, header);
+    std::getline(in, row0);
+    std::getline(in, row1);
+    const std::string p = pto ? ",pto_force,pto_power" : "";
+    EXPECT_EQ(header, "time,body,x,y,angle,vx,vy,omega,fx,fy,torque,mooring_fx,mooring_fy" + p + ",hinge_fx,hinge_fy");
+    EXPECT_EQ(row0, std::string("0,wedge,1.5,0.25,0,0,-1,0,0,120.5,0,0,0") + (pto ? ",0,0" : "") + ",0,0");
+    EXPECT_EQ(row1, std::string("0,flap,0,0,0,0,0,0.25,0,0,0,0,0") + (pto ? ",-50,12.5" : "") + ",-30.5,981");
+  }
+  std::filesystem::remove_all(dir);
+}
+
 // A 3D body: its bodies.csv row has the 3D columns, summary.json its 3D position, orientation and velocity.
 Snapshot frame_with_body_3d() {
   Snapshot s;
