@@ -58,10 +58,12 @@ BodyRows rows_of(const fs::path& csv, const std::string& body, Rows* others = nu
 TEST(CliHinge, FlapWecTurnsAndAbsorbsWhatItsPowerIntegratesTo) {
   const fs::path dir = cli_test::fresh_test_dir("flotsam_cli_hinge_flap");
   const fs::path flap = fs::path(FLOTSAM_SOURCE_DIR) / "cases" / "flap-wec.toml";
-  // 0.3 s, the flap kicked shorewards (clockwise) at 0.5 rad/s; output every 0.01 s; the window [0.15, 0.3]
+  // 0.3 s, the flap kicked shorewards (clockwise) at 0.5 rad/s; output every 0.01 s; the window [0.15, 0.3];
+  // the hinge's point set again as the case has it (--set reaches [[hinge]] by index)
   const auto r = run_flotsam("run " + cli_test::quoted(flap) +
                                  " -o out --set case.end_time=0.3 --set case.output_interval=0.01"
                                  " --set body.flap.angular_velocity=-0.5 --set pto.0.window=[0.15,0.3]"
+                                 " --set hinge.0.point=[3.2,0.15]"
                                  " --threads 1 --quiet --no-png",
                              dir);
   ASSERT_EQ(r.code, 0) << r.err;
