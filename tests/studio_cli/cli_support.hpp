@@ -140,4 +140,17 @@ inline std::string tiny_dam(const std::string& end_time, const std::string& outp
   return text;
 }
 
+// DIR/case.toml run whole (to its end_time, END, into DIR/whole) and in two
+// parts (to HALF into DIR/part, then --restart from its run.h5 to END), each
+// with `options`; each run must end with exit 0 (gtest failures otherwise).
+inline void run_whole_and_restarted(const std::string& exe, const std::filesystem::path& dir, const std::string& half,
+                                    const std::string& end, const std::string& options) {
+  auto r = run_in(exe, "run case.toml -o whole" + options, dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run_in(exe, "run case.toml -o part --set case.end_time=" + half + options, dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run_in(exe, "run --restart part/run.h5 --set case.end_time=" + end + options, dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+}
+
 }  // namespace cli_test

@@ -205,13 +205,8 @@ dof = "rotation"
 damping = 5.0
 window = [0.05, 0.15]
 )";
-  const std::string common = " --threads 2 --quiet --no-png";
-  auto r = run_flotsam("run case.toml -o whole" + common, dir);
-  ASSERT_EQ(r.code, 0) << r.err;
-  r = run_flotsam("run case.toml -o part --set case.end_time=0.1" + common, dir);
-  ASSERT_EQ(r.code, 0) << r.err;
-  r = run_flotsam("run --restart part/run.h5 --set case.end_time=0.2" + common, dir);
-  ASSERT_EQ(r.code, 0) << r.err;
+  cli_test::run_whole_and_restarted(FLOTSAM_EXE, dir, "0.1", "0.2", " --threads 2 --quiet --no-png");
+  if (HasFatalFailure()) return;
   const std::string whole = slurp(dir / "whole" / "bodies.csv");
   EXPECT_EQ(whole, slurp(dir / "part" / "bodies.csv"));
   EXPECT_NE(whole.find(",hinge_fx,hinge_fy\n"), std::string::npos);

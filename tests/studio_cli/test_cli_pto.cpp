@@ -135,13 +135,8 @@ stiffness = 100.0
 friction = 0.5
 window = [0.05, 0.15]
 )";
-  const std::string common = " --threads 2 --quiet --no-png";
-  auto r = run_flotsam("run case.toml -o whole" + common, dir);
-  ASSERT_EQ(r.code, 0) << r.err;
-  r = run_flotsam("run case.toml -o part --set case.end_time=0.1" + common, dir);
-  ASSERT_EQ(r.code, 0) << r.err;
-  r = run_flotsam("run --restart part/run.h5 --set case.end_time=0.2" + common, dir);
-  ASSERT_EQ(r.code, 0) << r.err;
+  cli_test::run_whole_and_restarted(FLOTSAM_EXE, dir, "0.1", "0.2", " --threads 2 --quiet --no-png");
+  if (HasFatalFailure()) return;
   EXPECT_EQ(slurp(dir / "whole" / "bodies.csv"), slurp(dir / "part" / "bodies.csv"));
   const auto a = nlohmann::json::parse(slurp(dir / "whole" / "summary.json"))["bodies"]["buoy"];
   const auto b = nlohmann::json::parse(slurp(dir / "part" / "summary.json"))["bodies"]["buoy"];
