@@ -8,9 +8,11 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -54,11 +56,15 @@ inline std::string quoted(const std::filesystem::path& p) {
   return q;
 }
 
-// A fresh directory per test: TempDir/PREFIX_SUITE_NAME
+// A fresh directory per test: TempDir/PREFIX_SUITE_NAME_TREE, TREE a hash of
+// the source tree's path, so that two checkouts (worktrees, a CI clone) running
+// the same test at once do not empty each other's folder mid-run
 inline std::filesystem::path fresh_test_dir(const std::string& prefix) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  char tree[17];
+  std::snprintf(tree, sizeof tree, "%016zx", std::hash<std::string>{}(FLOTSAM_SOURCE_DIR));
   const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) /
-                                    (prefix + "_" + info->test_suite_name() + "_" + info->name());
+                                    (prefix + "_" + info->test_suite_name() + "_" + info->name() + "_" + tree);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
