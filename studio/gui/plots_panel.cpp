@@ -139,18 +139,19 @@ void StudioApp::plots_panel() {
   const bool has_outline = outline_s.size() >= 2;
   const int n = 3 + (moored ? 1 : 0) + (has_pto ? 1 : 0) + (has_outline ? 1 : 0);
   const ImVec2 size(std::max(60.0f, (avail - static_cast<float>(n - 1) * gap) / static_cast<float>(n)), h);
+  // Forces per metre of width in 2D, whole forces in 3D
+  const bool three_d = editor_.scene().dimension() == 3;
   line_plot("position (m)", times, pos, size, marker);
   ImGui::SameLine();
   line_plot("velocity (m/s)", times, vel, size, marker);
   ImGui::SameLine();
-  line_plot("fluid force (N/m)", times, force, size, marker);
+  line_plot(three_d ? "fluid force (N)" : "fluid force (N/m)", times, force, size, marker);
   if (moored) {
     ImGui::SameLine();
-    line_plot("mooring force (N/m)", times, mooring, size, marker);
+    line_plot(three_d ? "mooring force (N)" : "mooring force (N/m)", times, mooring, size, marker);
   }
   if (has_pto) {
     // The PTO's absorbed power -F v, its mean over the window in the title
-    const bool three_d = editor_.scene().dimension() == 3;
     char title[96];
     std::snprintf(title, sizeof title, three_d ? "PTO power (W), mean %.4g" : "PTO power (W/m), mean %.4g", mean_power);
     ImGui::SameLine();
