@@ -15,9 +15,10 @@ bool oscillates(const BodySpec& b) {
   return b.motion == MotionType::prescribed && b.prescribed.type != PrescribedType::constant;
 }
 
-// Calls visit(key, field, value, text) for each setting of the kind.
-template <class Visit>
-void for_each_default(FluidSettings& f, const Scene& scene, const std::string& kind, Visit&& visit) {
+// Calls visit(key, field, value, text) for each setting of the kind; `f` is
+// FluidSettings (to set the fields) or const FluidSettings (to list them).
+template <class Fluid, class Visit>
+void for_each_default(Fluid& f, const Scene& scene, const std::string& kind, Visit&& visit) {
   if (kind == "waves") {
     // The flume's validated settings (docs/waves.md): h = 2 dx, water's viscosity, Adami walls
     visit("smoothing", f.smoothing, 2.0, format_toml_float(2.0));
@@ -101,8 +102,7 @@ void set_numerical_defaults(FluidSettings& fluid, const Scene& scene, const Nume
 void record_numerical_defaults(NumericsChoice& choice, const FluidSettings& fluid, const Scene& scene,
                                const WrittenKey& written) {
   choice.applied.clear();
-  FluidSettings scratch = fluid;  // for_each_default takes fields; the record only reads keys and texts
-  for_each_default(scratch, scene, choice.profile,
+  for_each_default(fluid, scene, choice.profile,
                    [&](std::string_view key, auto&, auto, const std::string& text) {
                      if (!written(key) && applies(key, fluid)) choice.applied.emplace_back(std::string(key), text);
                    });
